@@ -25,6 +25,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(SQUISH REQUIRED IMPORTED_TARGET libsquish)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(PNG REQUIRED)
 
 enable_testing()
