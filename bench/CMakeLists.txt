@@ -3,6 +3,6 @@ file(GLOB_RECURSE bench_srcs CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/src/*_bench.cpp ${PROJECT_SOURCE_DIR}/bench/*_bench.cpp)
 if(bench_srcs)
   add_executable(lx_bench ${bench_srcs})
-  target_link_libraries(lx_bench PRIVATE lx_vfs lx_formats lx_core benchmark::benchmark_main PkgConfig::SQUISH nlohmann_json::nlohmann_json)
+  target_link_libraries(lx_bench PRIVATE lx_vfs lx_formats lx_core benchmark::benchmark_main lx_squish nlohmann_json::nlohmann_json)
   target_include_directories(lx_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 endif()

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libgtest-dev libgmock-dev libbenchmark-dev
   libfmt-dev libcli11-dev nlohmann-json3-dev
-  libstb-dev libsquish-dev libpng-dev zlib1g-dev
+  libstb-dev libsquish-dev libpng-dev zlib1g-dev libglm-dev
 )
 
 missing=()
