@@ -1,0 +1,94 @@
+#include "raster/program_cache.h"
+
+#include <vector>
+
+#include "core/error.h"
+
+namespace lx::raster {
+
+namespace {
+
+GLuint compile(GLenum type, const std::string& source, const FeatureKey& key) {
+  GLuint s = glCreateShader(type);
+  const char* text = source.c_str();
+  glShaderSource(s, 1, &text, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    GLint n = 0;
+    glGetShaderiv(s, GL_INFO_LOG_LENGTH, &n);
+    std::string log(static_cast<size_t>(n > 0 ? n : 1), '\0');
+    glGetShaderInfoLog(s, n, nullptr, log.data());
+    glDeleteShader(s);
+    throw Error(std::string(type == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader for [" + key.describe() +
+                "] does not compile: " + log + "\n" + source);
+  }
+  return s;
+}
+
+}  // namespace
+
+ProgramCache::~ProgramCache() {
+  for (auto& [bits, p] : programs_) glDeleteProgram(p->id);
+}
+
+Program& ProgramCache::get(const FeatureKey& key, size_t* built) {
+  uint64_t bits = key.bits();
+  if (auto it = programs_.find(bits); it != programs_.end()) return *it->second;
+
+  ShaderSource src = compose_shader(key, limits_);
+  GLuint vs = compile(GL_VERTEX_SHADER, src.vertex, key);
+  GLuint fs = 0;
+  try {
+    fs = compile(GL_FRAGMENT_SHADER, src.fragment, key);
+  } catch (...) {
+    glDeleteShader(vs);
+    throw;
+  }
+  GLuint id = glCreateProgram();
+  glAttachShader(id, vs);
+  glAttachShader(id, fs);
+  glLinkProgram(id);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(id, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    GLint n = 0;
+    glGetProgramiv(id, GL_INFO_LOG_LENGTH, &n);
+    std::string log(static_cast<size_t>(n > 0 ? n : 1), '\0');
+    glGetProgramInfoLog(id, n, nullptr, log.data());
+    glDeleteProgram(id);
+    throw Error("program for [" + key.describe() + "] does not link: " + log);
+  }
+
+  auto p = std::make_unique<Program>();
+  p->id = id;
+  p->key = key;
+  auto loc = [&](const char* name) { return glGetUniformLocation(id, name); };
+  p->u = {loc("u_model"),       loc("u_normal_matrix"), loc("u_view_proj"),   loc("u_eye"), loc("u_view_forward"),
+          loc("u_mat_ambient"), loc("u_mat_diffuse"),   loc("u_mat_emissive"), loc("u_mat_alpha"),
+          loc("u_alpha_ref"),   loc("u_ambient"),       loc("u_sun_color"),   loc("u_sun_dir"),
+          loc("u_light_count"), loc("u_draw_light_count"), loc("u_dropped"), loc("u_cell_origin"), loc("u_cell_scale"), loc("u_cell_dims"), loc("u_cells"),
+          loc("u_fog_color"),   loc("u_fog_start"),     loc("u_fog_end"),     loc("u_debug_radius")};
+  glUseProgram(id);
+  for (int i = 0; i < kShaderSlots; ++i) {
+    auto s = static_cast<ShaderSlot>(i);
+    GLint l = loc((std::string("u_tex_") + slot_name(s)).c_str());
+    if (l >= 0) glUniform1i(l, texture_unit(s));
+  }
+  GLuint block = glGetUniformBlockIndex(id, "Lights");
+  if (block != GL_INVALID_INDEX) glUniformBlockBinding(id, block, kLightBlockBinding);
+  GLuint draw_block = glGetUniformBlockIndex(id, "DrawLights");
+  if (draw_block != GL_INVALID_INDEX) glUniformBlockBinding(id, draw_block, kDrawLightBlockBinding);
+  glUseProgram(0);
+  gl::check("program setup");
+
+  Program& ref = *p;
+  programs_.emplace(bits, std::move(p));
+  if (built) ++*built;
+  return ref;
+}
+
+}  // namespace lx::raster
