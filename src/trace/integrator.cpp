@@ -1,0 +1,144 @@
+#include "trace/integrator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "trace/direct.h"
+#include "trace/sphere_light.h"
+#include "trace/surface.h"
+
+namespace lx::trace {
+
+namespace {
+
+constexpr int kMaxLayers = 16;
+// Bounce rays spread wide: their texture lookups may be blurry.
+constexpr float kBounceSpread = 0.05f;
+
+bool any_positive(const glm::vec3& v) { return v.x > 0.0f || v.y > 0.0f || v.z > 0.0f; }
+
+// Diffuse interreflection added to lit at `x0` (see trace.h for the units):
+// the path's later vertices' radiance, times the throughput.
+glm::vec3 bounce_light(const RenderContext& ctx, const SurfacePoint& x0, const scene::SurfaceColors& c0,
+                       const PixelSampler& sampler, uint32_t sample, RayCounters& rays) {
+  const TraceOptions& o = ctx.opt;
+  glm::vec3 total(0.0f);
+  glm::vec3 gamma(1.0f);  // lit at the current vertex -> lit at the first hit
+  SurfacePoint x = x0;
+  scene::SurfaceColors c = c0;
+  for (int k = 1; k <= o.bounces; ++k) {
+    glm::vec3 beta = gamma * c.diffuse;  // radiance at the next vertex -> lit at the first hit
+    if (!any_positive(beta)) break;
+    glm::vec3 tx, ty;
+    orthonormal_basis(x.normal, tx, ty);
+    glm::vec3 local = cosine_hemisphere(sampler.get2d(dim::bsdf(static_cast<uint32_t>(k)), sample));
+    glm::vec3 wi = glm::normalize(local.x * tx + local.y * ty + local.z * x.normal);
+    if (glm::dot(wi, x.geo_normal) <= 0.0f) break;  // below the true surface
+    float pdf = local.z / kPi;
+    glm::vec3 origin = offset_origin(x, wi);
+    ++rays.bounce;
+    Hit h = intersect(ctx.scene, RayKind::Bounce, origin, wi, 0.0f, std::numeric_limits<float>::infinity(), 0.0f,
+                      kBounceSpread);
+    // The first hit's direct light is all light sampling; later vertices
+    // share it with the bounce ray by MIS.
+    if (k >= 2 && ctx.mis)
+      total += gamma * lights_met(ctx, x, c, origin, wi, pdf, h.hit ? h.t : std::numeric_limits<float>::infinity());
+    if (!h.hit) break;
+    SurfacePoint y = surface_point(ctx.scene, h.instance, h.prim, h.u, h.v, wi, h.t * kBounceSpread);
+    SurfaceLook look = surface_look(y);
+    // Light samples here share with a bounce ray from here, if one follows.
+    DirectQuery q{y, look.colors, sampler, sample, static_cast<uint32_t>(k), 1, ctx.mis && k < o.bounces};
+    glm::vec3 lit = direct_lit(ctx, q, rays);
+    glm::vec3 base = glm::vec3(look.color);
+    total += beta * (look.glow + base * lit);
+    gamma = beta * base;
+    x = y;
+    c = look.colors;
+  }
+  return total;
+}
+
+// The shaded colour of one surface met by the camera ray, fog applied.
+glm::vec3 shade(const RenderContext& ctx, const SurfacePoint& sp, const SurfaceLook& look, const PixelSampler& sampler,
+                uint32_t sample, RayCounters& rays) {
+  DirectQuery q{sp, look.colors, sampler, sample, 0, ctx.opt.light_samples, false};
+  glm::vec3 lit = direct_lit(ctx, q, rays);
+  if (ctx.opt.bounces > 0 && any_positive(look.colors.diffuse))
+    lit += bounce_light(ctx, sp, look.colors, sampler, sample, rays);
+  glm::vec3 colour = glm::vec3(look.color) * glm::clamp(lit, 0.0f, 1.0f) + look.glow;
+  const scene::Environment& env = ctx.scene.source.environment;
+  float f = scene::fog_factor(env, glm::distance(sp.position, ctx.camera_position));
+  return glm::mix(env.fog_color, colour, f);
+}
+
+}  // namespace
+
+glm::vec3 blend_factor(scene::BlendFactor f, const glm::vec4& src, const glm::vec3& dst) {
+  using scene::BlendFactor;
+  switch (f) {
+    case BlendFactor::One: return glm::vec3(1.0f);
+    case BlendFactor::Zero: return glm::vec3(0.0f);
+    case BlendFactor::SrcColor: return glm::vec3(src);
+    case BlendFactor::InvSrcColor: return 1.0f - glm::vec3(src);
+    case BlendFactor::DstColor: return dst;
+    case BlendFactor::InvDstColor: return 1.0f - dst;
+    case BlendFactor::SrcAlpha: return glm::vec3(src.a);
+    case BlendFactor::InvSrcAlpha: return glm::vec3(1.0f - src.a);
+    case BlendFactor::DstAlpha: return glm::vec3(1.0f);
+    case BlendFactor::InvDstAlpha: return glm::vec3(0.0f);
+    case BlendFactor::SrcAlphaSaturate: return glm::vec3(0.0f);  // min(src.a, 1 - dst.a) with dst.a = 1
+  }
+  return glm::vec3(1.0f);
+}
+
+glm::vec3 trace_camera_sample(const RenderContext& ctx, const Tracer::Ray& ray, const PixelSampler& sampler,
+                              uint32_t sample, RayCounters& rays) {
+  ++rays.primary;
+  Hit first = intersect(ctx.scene, RayKind::Primary, ray.origin, ray.dir, ray.tnear, ray.tfar, ctx.cone_width,
+                        ctx.cone_spread);
+  return resolve_camera_sample(ctx, ray, first, sampler, sample, rays);
+}
+
+glm::vec3 resolve_camera_sample(const RenderContext& ctx, const Tracer::Ray& ray, const Hit& first,
+                                const PixelSampler& sampler, uint32_t sample, RayCounters& rays) {
+  struct Layer {
+    glm::vec4 src;
+    scene::BlendFactor sf, df;
+  };
+  Layer layers[kMaxLayers];
+  int nlayers = 0;
+  glm::vec3 behind = ctx.background;
+  Hit h = first;
+  for (int step = 0; step < kMaxLayers; ++step) {
+    if (step > 0) {
+      // Whatever comes next lies beyond the last hit.
+      ++rays.primary;
+      h = intersect(ctx.scene, RayKind::Primary, ray.origin, ray.dir, std::nextafter(h.t, std::numeric_limits<float>::infinity()),
+                    ray.tfar, ctx.cone_width, ctx.cone_spread);
+    }
+    if (!h.hit) break;
+    SurfacePoint sp = surface_point(ctx.scene, h.instance, h.prim, h.u, h.v, ray.dir,
+                                    ctx.cone_width + h.t * ctx.cone_spread);
+    const scene::Material& m = sp.material->material;
+    if (sp.back_face && !m.two_sided) continue;  // culled, as the rasterizer culls
+    SurfaceLook look = surface_look(sp);
+    glm::vec3 c = shade(ctx, sp, look, sampler, sample, rays);
+    if (sp.material->blend && nlayers < kMaxLayers) {
+      layers[nlayers++] = {glm::vec4(c, look.color.a), m.src_blend, m.dst_blend};
+      continue;
+    }
+    behind = c;
+    break;
+  }
+  if (nlayers == 0) return behind;
+  // Back to front, in a framebuffer that clamps every write, as GL's does.
+  glm::vec3 dst = glm::clamp(behind, 0.0f, 1.0f);
+  for (int i = nlayers - 1; i >= 0; --i) {
+    glm::vec4 src = glm::clamp(layers[i].src, 0.0f, 1.0f);
+    dst = glm::clamp(glm::vec3(src) * blend_factor(layers[i].sf, src, dst) + dst * blend_factor(layers[i].df, src, dst),
+                     0.0f, 1.0f);
+  }
+  return dst;
+}
+
+}  // namespace lx::trace

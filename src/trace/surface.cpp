@@ -1,0 +1,162 @@
+#include "trace/surface.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+namespace lx::trace {
+
+namespace {
+
+glm::vec2 uv_of(const TrianglePoint& tri, int set, glm::vec2* corners) {
+  int n = tri.info->uv_sets;
+  if (n == 0) {
+    if (corners) corners[0] = corners[1] = corners[2] = glm::vec2(0.0f);
+    return glm::vec2(0.0f);
+  }
+  // A binding naming a set the mesh lacks falls back to set 0.
+  const auto& uv = tri.mesh->uvs[(set >= 0 && set < n) ? set : 0];
+  if (corners) {
+    corners[0] = uv[tri.i0];
+    corners[1] = uv[tri.i1];
+    corners[2] = uv[tri.i2];
+  }
+  return tri.lerp(uv);
+}
+
+std::optional<glm::vec4> sample_slot(const MaterialInfo& m, scene::TextureSlot slot, const TrianglePoint& tri,
+                                     float area_scale, float footprint) {
+  const Texture* t = m.textures[static_cast<size_t>(slot)];
+  if (!t) return std::nullopt;
+  const scene::TextureBinding& b = m.material.slot(slot);
+  glm::vec2 uv = uv_of(tri, b.uv_set, nullptr);
+  float lod = b.mipmaps ? texture_lod(tri, area_scale, *t, b.uv_set, footprint) : 0.0f;
+  return sample_texture(*t, uv, lod, b);
+}
+
+}  // namespace
+
+TrianglePoint triangle_point(const MeshInfo& info, unsigned prim, float u, float v) {
+  TrianglePoint t;
+  t.info = &info;
+  t.mesh = info.mesh;
+  const scene::Mesh& mesh = *info.mesh;
+  size_t k = static_cast<size_t>(prim) * 3;
+  t.i0 = mesh.indices[k];
+  t.i1 = mesh.indices[k + 1];
+  t.i2 = mesh.indices[k + 2];
+  t.b1 = u;
+  t.b2 = v;
+  t.b0 = 1.0f - u - v;
+  const glm::vec3& p0 = mesh.positions[t.i0];
+  t.mesh_normal = glm::cross(mesh.positions[t.i1] - p0, mesh.positions[t.i2] - p0);
+  t.mesh_area2 = std::sqrt(glm::dot(t.mesh_normal, t.mesh_normal));
+  return t;
+}
+
+float texture_lod(const TrianglePoint& tri, float area_scale, const Texture& tex, int uv_set, float footprint) {
+  glm::vec2 c[3];
+  uv_of(tri, uv_set, c);
+  glm::vec2 e1 = c[1] - c[0], e2 = c[2] - c[0];
+  const Texture::Level& top = tex.levels.front();
+  float texel_area2 = std::abs(e1.x * e2.y - e1.y * e2.x) * static_cast<float>(top.width) * top.height;
+  float world_area2 = tri.mesh_area2 * area_scale;
+  if (!(texel_area2 > 0.0f) || !(world_area2 > 0.0f) || !(footprint > 0.0f)) return 0.0f;
+  // Texels per world unit times the footprint (Akenine-Moeller et al.,
+  // "Texture Level of Detail Strategies for Real-Time Ray Tracing", 2019).
+  return std::log2(footprint) + 0.5f * std::log2(texel_area2 / world_area2);
+}
+
+glm::vec4 base_color(const MaterialInfo& m, const TrianglePoint& tri, float area_scale, float footprint,
+                     float diffuse_alpha) {
+  glm::vec4 c(1.0f);
+  if (auto base = sample_slot(m, scene::TextureSlot::Base, tri, area_scale, footprint)) c = *base;
+  c.a *= diffuse_alpha;
+  if (auto dark = sample_slot(m, scene::TextureSlot::Dark, tri, area_scale, footprint)) c *= *dark;
+  return c;
+}
+
+bool alpha_test_passes(scene::CompareFunc f, float a, float ref) {
+  using scene::CompareFunc;
+  switch (f) {
+    case CompareFunc::Always: return true;
+    case CompareFunc::Less: return a < ref;
+    case CompareFunc::Equal: return a == ref;
+    case CompareFunc::LessEqual: return a <= ref;
+    case CompareFunc::Greater: return a > ref;
+    case CompareFunc::NotEqual: return a != ref;
+    case CompareFunc::GreaterEqual: return a >= ref;
+    case CompareFunc::Never: return false;
+  }
+  return true;
+}
+
+float hit_alpha(const MaterialInfo& m, const TrianglePoint& tri, float area_scale, float footprint) {
+  glm::vec4 vc(1.0f);
+  bool has_vc = tri.info->colors;
+  if (has_vc) vc = tri.lerp(tri.mesh->colors);
+  scene::SurfaceColors colors = scene::surface_colors(m.material, has_vc ? &vc : nullptr);
+  return base_color(m, tri, area_scale, footprint, colors.alpha).a;
+}
+
+SurfacePoint surface_point(const TraceScene& s, unsigned instance, unsigned prim, float u, float v,
+                           const glm::vec3& ray_dir, float cone_width_at_hit) {
+  SurfacePoint sp;
+  sp.instance = instance;
+  sp.inst = &s.instances[instance];
+  sp.material = &s.materials[sp.inst->material];
+  const scene::Mesh& mesh = *sp.inst->mesh;
+  sp.tri = triangle_point(*sp.inst->info, prim, u, v);
+  const TrianglePoint& t = sp.tri;
+
+  glm::vec3 p = t.lerp(mesh.positions);
+  sp.position = glm::vec3(sp.inst->to_world * glm::vec4(p, 1.0f));
+  glm::vec3 ng = sp.inst->winding * (sp.inst->normal_to_world * t.mesh_normal);
+  float len2 = glm::dot(ng, ng);
+  sp.geo_normal = len2 > 0.0f ? ng * (1.0f / std::sqrt(len2)) : -ray_dir;
+  sp.normal = sp.geo_normal;
+  if (sp.inst->info->normals) {
+    glm::vec3 n = sp.inst->normal_to_world * t.lerp(mesh.normals);
+    float l2 = glm::dot(n, n);
+    if (l2 > 0.0f && std::isfinite(l2)) sp.normal = n * (1.0f / std::sqrt(l2));
+  }
+  float cos_i = glm::dot(sp.geo_normal, ray_dir);
+  if (cos_i > 0.0f) {
+    sp.back_face = true;
+    sp.geo_normal = -sp.geo_normal;
+    sp.normal = -sp.normal;
+  }
+  sp.footprint = cone_width_at_hit / std::max(std::abs(cos_i), 1e-3f);
+  if (sp.inst->info->colors) {
+    sp.has_color = true;
+    sp.vertex_color = t.lerp(mesh.colors);
+  }
+  return sp;
+}
+
+glm::vec3 offset_origin(const SurfacePoint& sp, const glm::vec3& towards) {
+  // Large coordinates (exteriors reach 1e5 units) carry float error in
+  // proportion to their size.
+  glm::vec3 a = glm::abs(sp.position);
+  float eps = 1e-3f + 4e-6f * std::max({a.x, a.y, a.z});
+  float side = glm::dot(towards, sp.geo_normal) >= 0.0f ? 1.0f : -1.0f;
+  return sp.position + sp.geo_normal * (side * eps);
+}
+
+SurfaceLook surface_look(const SurfacePoint& sp) {
+  SurfaceLook look;
+  const MaterialInfo& m = *sp.material;
+  look.colors = scene::surface_colors(m.material, sp.has_color ? &sp.vertex_color : nullptr);
+  float scale = sp.inst->area_scale;
+  look.color = base_color(m, sp.tri, scale, sp.footprint, look.colors.alpha);
+  if (auto detail = sample_slot(m, scene::TextureSlot::Detail, sp.tri, scale, sp.footprint))
+    look.color = glm::vec4(glm::vec3(look.color) * glm::vec3(*detail) * 2.0f, look.color.a);
+  for (scene::TextureSlot d : {scene::TextureSlot::Decal0, scene::TextureSlot::Decal1, scene::TextureSlot::Decal2,
+                               scene::TextureSlot::Decal3})
+    if (auto decal = sample_slot(m, d, sp.tri, scale, sp.footprint))
+      look.color = glm::vec4(glm::mix(glm::vec3(look.color), glm::vec3(*decal), decal->a), look.color.a);
+  if (auto glow = sample_slot(m, scene::TextureSlot::Glow, sp.tri, scale, sp.footprint)) look.glow = glm::vec3(*glow);
+  return look;
+}
+
+}  // namespace lx::trace

@@ -1,0 +1,108 @@
+#include "trace/texture_cache.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "trace/surface.h"
+
+namespace lx::trace {
+namespace {
+
+Texture::Level level(uint32_t w, uint32_t h, auto&& fn) {
+  Texture::Level l{w, h, std::vector<uint8_t>(static_cast<size_t>(w) * h * 4)};
+  for (uint32_t y = 0; y < h; ++y)
+    for (uint32_t x = 0; x < w; ++x) {
+      glm::u8vec4 c = fn(x, y);
+      for (int k = 0; k < 4; ++k) l.rgba[(static_cast<size_t>(y) * w + x) * 4 + k] = c[k];
+    }
+  return l;
+}
+
+TEST(Texture, MipChainAveragesDownToOnePixel) {
+  auto chain = build_mip_chain(level(8, 4, [](uint32_t x, uint32_t) {
+    return glm::u8vec4(x < 4 ? 0 : 200, 100, 50, 255);
+  }));
+  ASSERT_EQ(chain.size(), 4u);  // 8x4, 4x2, 2x1, 1x1
+  EXPECT_EQ(chain[1].width, 4u);
+  EXPECT_EQ(chain[1].height, 2u);
+  EXPECT_EQ(chain[3].width, 1u);
+  EXPECT_EQ(chain[3].rgba[0], 100);
+  EXPECT_EQ(chain[3].rgba[1], 100);
+}
+
+TEST(Texture, BilinearNearestWrapAndClamp) {
+  Texture t;
+  // 2x1: black, white.
+  t.levels.push_back(level(2, 1, [](uint32_t x, uint32_t) { return glm::u8vec4(x ? 255 : 0, 0, 0, 255); }));
+  scene::TextureBinding b;
+  b.mipmaps = false;
+  EXPECT_NEAR(sample_texture(t, {0.25f, 0.5f}, 0, b).r, 0.0f, 1e-6f);   // texel centre
+  EXPECT_NEAR(sample_texture(t, {0.5f, 0.5f}, 0, b).r, 0.5f, 1e-6f);    // between
+  EXPECT_NEAR(sample_texture(t, {0.0f, 0.5f}, 0, b).r, 0.5f, 1e-6f);    // wraps to the white texel
+  b.wrap_s = false;
+  EXPECT_NEAR(sample_texture(t, {0.0f, 0.5f}, 0, b).r, 0.0f, 1e-6f);    // clamps
+  EXPECT_NEAR(sample_texture(t, {7.9f, 0.5f}, 0, b).r, 1.0f, 1e-6f);
+  b.linear = false;
+  EXPECT_EQ(sample_texture(t, {0.49f, 0.5f}, 0, b).r, 0.0f);
+  EXPECT_EQ(sample_texture(t, {0.51f, 0.5f}, 0, b).r, 1.0f);
+  b.wrap_s = true;
+  EXPECT_EQ(sample_texture(t, {-0.2f, 0.5f}, 0, b).r, 1.0f);  // -0.2 wraps to 0.8
+}
+
+TEST(Texture, LevelOfDetailPicksAndBlendsLevels) {
+  Texture t;
+  t.levels.push_back(level(4, 4, [](uint32_t, uint32_t) { return glm::u8vec4(0, 0, 0, 255); }));
+  t.levels.push_back(level(2, 2, [](uint32_t, uint32_t) { return glm::u8vec4(255, 0, 0, 255); }));
+  t.levels.push_back(level(1, 1, [](uint32_t, uint32_t) { return glm::u8vec4(255, 255, 0, 255); }));
+  scene::TextureBinding b;
+  EXPECT_NEAR(sample_texture(t, {0.3f, 0.3f}, -1.0f, b).r, 0.0f, 1e-6f);
+  EXPECT_NEAR(sample_texture(t, {0.3f, 0.3f}, 0.5f, b).r, 0.5f, 1e-6f);
+  EXPECT_NEAR(sample_texture(t, {0.3f, 0.3f}, 1.0f, b).r, 1.0f, 1e-6f);
+  EXPECT_NEAR(sample_texture(t, {0.3f, 0.3f}, 1.25f, b).g, 0.25f, 1e-6f);
+  EXPECT_NEAR(sample_texture(t, {0.3f, 0.3f}, 9.0f, b).g, 1.0f, 1e-6f);
+  b.mipmaps = false;
+  EXPECT_NEAR(sample_texture(t, {0.3f, 0.3f}, 9.0f, b).r, 0.0f, 1e-6f);
+}
+
+TEST(Texture, LodFollowsTexelsPerFootprint) {
+  // A 1x1 unit quad carrying a 256x256 texture: 256 texels per unit.
+  scene::Mesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  m.uvs = {{{0, 0}, {1, 0}, {0, 1}}};
+  m.indices = {0, 1, 2};
+  MeshInfo info{&m, 1, false, false};
+  TrianglePoint tri = triangle_point(info, 0, 0.2f, 0.2f);
+  Texture t;
+  t.levels.push_back({256, 256, std::vector<uint8_t>(256 * 256 * 4)});
+  EXPECT_NEAR(texture_lod(tri, 1.0f, t, 0, 1.0f / 256.0f), 0.0f, 1e-4f);
+  EXPECT_NEAR(texture_lod(tri, 1.0f, t, 0, 4.0f / 256.0f), 2.0f, 1e-4f);
+  // A placement scaled by 2 (area by 4) halves texel density.
+  EXPECT_NEAR(texture_lod(tri, 4.0f, t, 0, 4.0f / 256.0f), 1.0f, 1e-4f);
+}
+
+TEST(Texture, DecoderOutputIsChecked) {
+  scene::TextureData d;
+  EXPECT_THROW(make_texture(d, "empty"), Error);
+  d.levels.push_back({4, 4, std::vector<uint8_t>(63)});
+  try {
+    make_texture(d, "short.dds");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("short.dds"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("64"), std::string::npos);
+  }
+  d.levels[0].bytes.resize(64);
+  d.levels.push_back({3, 2, std::vector<uint8_t>(24)});  // should be 2x2
+  EXPECT_THROW(make_texture(d, "bad chain"), Error);
+  d.levels[1] = {2, 2, std::vector<uint8_t>(16)};
+  Texture t = make_texture(d, "ok");
+  EXPECT_EQ(t.levels.size(), 2u);  // a supplied chain is used as it is
+  d.format = scene::PixelFormat::BC1;
+  EXPECT_THROW(make_texture(d, "compressed"), Error);
+  scene::TextureData one;
+  one.levels.push_back({4, 2, std::vector<uint8_t>(32, 9)});
+  EXPECT_EQ(make_texture(one, "one").levels.size(), 3u);  // 4x2 2x1 1x1 generated
+}
+
+}  // namespace
+}  // namespace lx::trace
