@@ -27,6 +27,10 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   add_vfs(app, ctx);
   add_nif(app, ctx);
   add_image(app, ctx);
+  add_sample(app, ctx);
+  add_cells(app, ctx);
+  add_scene(app, ctx);
+  add_render(app, ctx);
 
   try {
     app.parse(argc, argv);

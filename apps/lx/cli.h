@@ -37,5 +37,9 @@ void add_bsa(CLI::App& app, Context& ctx);
 void add_vfs(CLI::App& app, Context& ctx);
 void add_nif(CLI::App& app, Context& ctx);
 void add_image(CLI::App& app, Context& ctx);
+void add_sample(CLI::App& app, Context& ctx);
+void add_cells(CLI::App& app, Context& ctx);
+void add_scene(CLI::App& app, Context& ctx);
+void add_render(CLI::App& app, Context& ctx);
 
 }  // namespace lx::cli

@@ -1,0 +1,22 @@
+// --cell and --radius, shared by lx scene and lx render.
+#pragma once
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "lx/world_loader.h"
+#include "tes3/cell_builder.h"
+
+namespace lx::cli {
+
+struct CellOptions {
+  std::string cell;  // empty: the sample hall (sample data only)
+  tes3::BuildOptions build;
+};
+
+void add_cell_options(CLI::App* cmd, CellOptions& o, bool optional_cell);
+// The cell to build; with the sample data and no --cell, its hall.
+tes3::CellSpec cell_spec(const CellOptions& o, const LoadedWorld& lw);
+
+}  // namespace lx::cli
