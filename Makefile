@@ -31,6 +31,7 @@ test-asan: deps
 	ctest --preset asan -j $(JOBS)
 
 bench: build
+	cmake --build --preset release -j $(JOBS) --target lx_bench
 	build/release/bench/lx_bench --benchmark_counters_tabular=true $(BENCH_ARGS)
 
 clean:

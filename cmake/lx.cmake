@@ -20,6 +20,8 @@ function(lx_layer name dir)
     add_executable(${name}_tests ${tests})
     target_link_libraries(${name}_tests PRIVATE ${name} ${L_TEST_DEPS} nlohmann_json::nlohmann_json GTest::gtest GTest::gmock GTest::gtest_main)
     target_compile_definitions(${name}_tests PRIVATE LX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    # GoogleTest and nlohmann_json are most of every test file's compile time.
+    target_precompile_headers(${name}_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
     gtest_discover_tests(${name}_tests DISCOVERY_TIMEOUT 60
       PROPERTIES ENVIRONMENT "LX_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endif()
