@@ -5,15 +5,6 @@ find_package(OpenEXR REQUIRED)
 lx_layer(lx_trace ${CMAKE_CURRENT_SOURCE_DIR} DEPS lx_scene embree TBB::tbb OpenEXR::OpenEXR
   TEST_DEPS lx_image)
 
-# bench/CMakeLists.txt globs trace_bench.cpp into lx_bench but links only the
-# format and vfs layers; link this layer once that target exists (the top
-# directory creates it after this one).
-function(lx_trace_link_bench)
-  if(TARGET lx_bench)
-    target_link_libraries(lx_bench PRIVATE lx_trace)
-  endif()
-endfunction()
-cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL lx_trace_link_bench)
 
 # sqrt without the errno branch: the sampling code takes many square roots
 # of values it has already clamped to be non-negative.
