@@ -84,6 +84,7 @@ class ByteReader {
   void array(size_t n, Vec& out) {
     require_count(n, sizeof(T));
     out.resize(n);
+    if (n == 0) return;  // out.data() may be null, and memcpy from/to null is undefined even for 0 bytes
     std::memcpy(out.data(), data_.data() + pos_, n * sizeof(T));
     pos_ += n * sizeof(T);
   }
