@@ -7,8 +7,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <map>
-#include <mutex>
 #include <vector>
 
 #include "core/error.h"
@@ -28,30 +26,12 @@ bool has_word(const char* list, const char* word) {
   return false;
 }
 
-// Contexts on the same platform share one EGLDisplay, and eglTerminate
-// ends every context on it: terminate only when the last one goes.
-std::mutex display_mutex;
-std::map<EGLDisplay, int> display_users;
-
-void retain_display(EGLDisplay d) {
-  std::lock_guard<std::mutex> lock(display_mutex);
-  ++display_users[d];
-}
-
-void release_display(EGLDisplay d) {
-  std::lock_guard<std::mutex> lock(display_mutex);
-  auto it = display_users.find(d);
-  if (it == display_users.end() || --it->second > 0) return;
-  display_users.erase(it);
-  eglTerminate(d);
-}
-
-// eglInitialize on a display another context already uses is harmless; a
-// failed attempt must not terminate it under that context.
-void give_up_display(EGLDisplay d) {
-  std::lock_guard<std::mutex> lock(display_mutex);
-  if (display_users.find(d) == display_users.end()) eglTerminate(d);
-}
+// EGL displays are never terminated. Contexts on one platform share the
+// same EGLDisplay, and eglTerminate would end every context on it; and
+// Mesa's driver, unloaded by the last eglTerminate, leaves blocks behind
+// that only its globals pointed to (LeakSanitizer then reports them). An
+// initialised display is a per-process singleton, so keeping it costs
+// nothing: eglInitialize on it again is a no-op.
 
 std::string egl_error(const char* what) {
   char buf[96];
@@ -93,9 +73,10 @@ Capabilities query_caps() {
 
 ShaderLimits shader_limits(const Capabilities& caps) {
   ShaderLimits l;
-  // 48 bytes a light; at least the 256 that GL's guaranteed 16 KiB holds,
-  // at most 1024 (every fragment of an All-mode draw may loop over them).
-  l.light_capacity = std::clamp(caps.max_uniform_block_size / 48, 256, 1024);
+  // 48 bytes a light: GL's guaranteed 16 KiB holds 256 (class 1), 48 KiB
+  // holds 1024 (class 2).
+  l.light_buffer_classes = caps.max_uniform_block_size >= 1024 * 48 ? 3 : 2;
+  l.list_capacity = 256;
   return l;
 }
 
@@ -136,7 +117,6 @@ struct Context::Impl {
       eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       if (surface != EGL_NO_SURFACE) eglDestroySurface(display, surface);
       if (context != EGL_NO_CONTEXT) eglDestroyContext(display, context);
-      release_display(display);
     }
   }
 };
@@ -156,7 +136,6 @@ bool try_egl(Context::Impl& impl, EGLDisplay d, const char* name, std::string& w
   }
   if (!eglBindAPI(EGL_OPENGL_API)) {
     why += std::string(name) + ": " + egl_error("eglBindAPI(OpenGL)") + "; ";
-    give_up_display(d);
     return false;
   }
   const char* ext = eglQueryString(d, EGL_EXTENSIONS);
@@ -167,7 +146,6 @@ bool try_egl(Context::Impl& impl, EGLDisplay d, const char* name, std::string& w
   if (!eglChooseConfig(d, cfg_attrs, &cfg, 1, &n)) n = 0;
   if (n == 0 && !(surfaceless && has_word(ext, "EGL_KHR_no_config_context"))) {
     why += std::string(name) + ": no OpenGL config; ";
-    give_up_display(d);
     return false;
   }
   EGLint ctx_attrs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
@@ -175,7 +153,6 @@ bool try_egl(Context::Impl& impl, EGLDisplay d, const char* name, std::string& w
   EGLContext ctx = eglCreateContext(d, n ? cfg : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, ctx_attrs);
   if (ctx == EGL_NO_CONTEXT) {
     why += std::string(name) + ": " + egl_error("eglCreateContext(3.3 core)") + "; ";
-    give_up_display(d);
     return false;
   }
   EGLSurface surf = EGL_NO_SURFACE;
@@ -187,10 +164,8 @@ bool try_egl(Context::Impl& impl, EGLDisplay d, const char* name, std::string& w
     why += std::string(name) + ": " + egl_error("eglMakeCurrent") + "; ";
     if (surf != EGL_NO_SURFACE) eglDestroySurface(d, surf);
     eglDestroyContext(d, ctx);
-    give_up_display(d);
     return false;
   }
-  retain_display(d);
   impl.display = d;
   impl.context = ctx;
   impl.surface = surf;

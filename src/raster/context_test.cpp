@@ -52,6 +52,31 @@ TEST(Context, AnEmptySceneRendersTheBackground) {
   EXPECT_TRUE(r.warnings().empty());
 }
 
+// Each EGL platform either gives a context that draws, named after it, or
+// fails with a message that says which platform failed and why.
+TEST(Context, EachEglPlatformDrawsOrSaysWhyNot) {
+  const std::pair<EglPlatform, const char*> platforms[] = {
+      {EglPlatform::Surfaceless, "egl-surfaceless"}, {EglPlatform::Device, "egl-device"}, {EglPlatform::Default, "egl-default"}};
+  int working = 0;
+  for (auto [platform, name] : platforms) {
+    std::unique_ptr<Context> ctx;
+    try {
+      ctx = Context::headless(platform);
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+      continue;
+    }
+    ++working;
+    EXPECT_EQ(ctx->platform(), name);
+    scene::Scene s;
+    Renderer r(*ctx, s, nullptr);
+    RasterOptions o = test::small(8, 8);
+    o.background = glm::vec3(0.0f, 1.0f, 0.0f);
+    EXPECT_EQ(test::pixel(r.render(s.camera, o), 3, 3), glm::ivec4(0, 255, 0, 255)) << name;
+  }
+  EXPECT_GE(working, 1);
+}
+
 TEST(Context, AWindowWithoutADisplayIsAClearError) {
   if (std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY")) GTEST_SKIP() << "a display is present";
   try {

@@ -41,6 +41,8 @@ uint64_t FeatureKey::bits() const {
   b |= static_cast<uint64_t>(debug_lights && debug_dropped) << 36;
   b |= static_cast<uint64_t>(glow) << 37;
   b |= static_cast<uint64_t>(orthographic) << 38;
+  b |= static_cast<uint64_t>(blended) << 41;
+  if (needs_light_block()) b |= static_cast<uint64_t>(light_buffer & 3u) << 42;  // 42-43
   return b;
 }
 
@@ -62,6 +64,8 @@ std::string FeatureKey::describe() const {
   if (debug_lights) add(debug_dropped ? "debug-lights+dropped" : "debug-lights");
   if (glow) add("glow");
   if (orthographic) add("ortho");
+  if (blended) add("blended");
+  if (needs_light_block()) add("lights:" + std::to_string(light_buffer_capacity(light_buffer)));
   return s;
 }
 
@@ -73,6 +77,7 @@ FeatureKey with_frame(FeatureKey k, const FrameFeatures& f) {
   k.debug_dropped = f.debug_lights && f.debug_dropped;
   k.glow = f.glow;
   k.orthographic = f.orthographic;
+  k.light_buffer = f.light_buffer;
   return k;
 }
 

@@ -32,6 +32,7 @@ enum class VertexColors : uint8_t { None, Emissive, AmbientDiffuse };
 // list of the grid cell of the draw's bounds that the fragment lies in.
 enum class LightLoop : uint8_t { All, List, Grid };
 constexpr int kMaxGridCells = 64;
+constexpr int light_buffer_capacity(int size_class) { return 64 << (2 * size_class); }
 
 struct FeatureKey {
   uint8_t textures = 0;               // bit i: ShaderSlot i sampled
@@ -47,9 +48,16 @@ struct FeatureKey {
   bool debug_dropped = false;  // hatch the lights an object's limit dropped
   bool glow = false;
   bool orthographic = false;  // parallel eye rays (fog, glow and debug distances)
+  bool blended = false;       // alpha goes to the blend; otherwise the frame gets 1
+  // Size of the frame's light block, 64 << (2 * class) lights: llvmpipe
+  // compares or copies a bound block whole at every draw, so it is sized to
+  // the scene rather than to the driver's limit.
+  uint8_t light_buffer = 0;
 
   bool has(ShaderSlot s) const { return textures & (1u << static_cast<int>(s)); }
-  bool uses_lights() const { return lit || debug_lights || glow; }
+  // The frame's light block: loops over every light (debug balls, glow, an
+  // unculled All loop). Lit draws with lists read only their own block.
+  bool needs_light_block() const { return debug_lights || glow || (lit && light_loop == LightLoop::All); }
   uint64_t bits() const;  // canonical packing: equal keys, equal bits
   std::string describe() const;
   bool operator==(const FeatureKey& o) const { return bits() == o.bits(); }
@@ -66,6 +74,7 @@ struct FrameFeatures {
   scene::Attenuation attenuation = scene::Attenuation::Vanilla;
   bool debug_lights = false, debug_dropped = false, glow = false;
   bool orthographic = false;
+  uint8_t light_buffer = 0;
 };
 
 FeatureKey with_frame(FeatureKey material_part, const FrameFeatures& frame);

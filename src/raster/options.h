@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string_view>
 
 #include <glm/glm.hpp>
 
@@ -59,5 +60,11 @@ struct RenderStats {
   size_t textures_reused = 0;   // already resident in the context (another renderer loaded them)
   int msaa_samples = 1;         // used by the last frame
 };
+
+// For command lines: "vanilla" / "openmw" / "physical" and "all" /
+// "per-object" / "nearest-camera" (the names scene::attenuation_name and
+// scene::light_mode_name give), any case.
+std::optional<scene::Attenuation> parse_attenuation(std::string_view name);
+std::optional<scene::LightMode> parse_light_mode(std::string_view name);
 
 }  // namespace lx::raster

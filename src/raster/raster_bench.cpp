@@ -13,6 +13,9 @@
 
 #include <map>
 #include <memory>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "raster/context.h"
 #include "raster/demo_scene.h"
@@ -28,6 +31,14 @@ struct Hall {
 };
 
 raster::Context& bench_context() {
+#if defined(__GLIBC__)
+  // llvmpipe builds each frame's bins and constants in 64 KiB blocks at the
+  // top of the heap and frees them when the frame is done; glibc then trims
+  // the heap and the next frame faults every page in again. Which frames
+  // pay depends on the heap's layout (a renderer's first frame buffer, say),
+  // so without the pad the same frame costs 17 or 45 ms CPU by chance.
+  mallopt(M_TOP_PAD, 64 << 20);
+#endif
   static std::unique_ptr<raster::Context> ctx = raster::Context::headless();
   return *ctx;
 }
@@ -55,7 +66,8 @@ raster::RasterOptions hall_options() {
 
 void run(benchmark::State& state, const raster::RasterOptions& o) {
   Hall& h = hall(int(state.range(0)));
-  h.renderer->draw(h.scene.camera, o);  // programs built outside the timing
+  // Programs built and llvmpipe's state variants compiled outside the timing.
+  for (int i = 0; i < 3; ++i) h.renderer->draw(h.scene.camera, o);
   for (auto _ : state) h.renderer->draw(h.scene.camera, o);
   const raster::RenderStats& s = h.renderer->stats();
   state.counters["draws"] = double(s.draw_calls);

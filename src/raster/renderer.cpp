@@ -34,7 +34,8 @@ Renderer::Impl::Impl(Context& c, const scene::Scene& s, scene::TextureDecoder d)
   glGenBuffers(1, &light_ubo);
   glBindBuffer(GL_UNIFORM_BUFFER, light_ubo);
   // The whole declared block must be backed, however few lights there are.
-  glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(limits.light_capacity) * 48, nullptr, GL_DYNAMIC_DRAW);
+  glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(light_buffer_capacity(limits.light_buffer_classes - 1)) * 48, nullptr,
+               GL_DYNAMIC_DRAW);
   glGenBuffers(1, &draw_light_ubo);
   glBindBuffer(GL_UNIFORM_BUFFER, 0);
   gl::check("renderer setup");
@@ -181,6 +182,7 @@ void Renderer::Impl::prepare_material(size_t index) {
     ms.uv_set[i] = b.uv_set;
   }
   ms.key.lit = m.lighting;
+  ms.key.blended = m.alpha_mode == scene::AlphaMode::Blend;
   ms.key.alpha_test = m.alpha_mode == scene::AlphaMode::Test && m.alpha_test != scene::CompareFunc::Always;
   ms.key.alpha_func = ms.key.alpha_test ? m.alpha_test : scene::CompareFunc::Always;
 }
@@ -189,11 +191,11 @@ void Renderer::Impl::prepare_instance(size_t index) {
   const scene::Instance& inst = scene.instances[index];
   InstanceState& is = instances[index];
   std::string who = quoted(inst.source, "(unnamed)");
-  if (inst.mesh < 0 || size_t(inst.mesh) >= meshes.size()) {
+  if (inst.mesh < 0 || size_t(inst.mesh) >= meshes.size() || size_t(inst.mesh) >= scene.meshes.size()) {
     warn("instance " + who + ": mesh " + std::to_string(inst.mesh) + " is not in the scene; not drawn");
     return;
   }
-  if (inst.material < 0 || size_t(inst.material) >= materials.size()) {
+  if (inst.material < 0 || size_t(inst.material) >= materials.size() || size_t(inst.material) >= scene.materials.size()) {
     warn("instance " + who + ": material " + std::to_string(inst.material) + " is not in the scene; not drawn");
     return;
   }

@@ -87,6 +87,11 @@ void Renderer::Impl::draw(const scene::Camera& camera, const RasterOptions& o) {
   ff.debug_dropped = o.debug_lights && o.light_mode != scene::LightMode::All;
   ff.glow = o.glow;
   ff.orthographic = camera.orthographic;
+  ff.light_buffer = uint8_t(block_class);
+  if ((o.debug_lights || o.glow || (!o.cull_lights_per_object && o.light_mode == scene::LightMode::All)) &&
+      block_lights < scene.lights.size())
+    warn("the scene has " + std::to_string(scene.lights.size()) + " lights; debug balls, glow and unculled loops see the " +
+         std::to_string(block_lights) + " nearest the camera");
 
   FrameUniforms fu;
   fu.view_proj = view_proj;
@@ -99,7 +104,7 @@ void Renderer::Impl::draw(const scene::Camera& camera, const RasterOptions& o) {
   fu.fog_start = env.fog_start;
   fu.fog_end = env.fog_end;
   fu.debug_radius = o.debug_radius;
-  fu.light_count = int(light_of_slot.size());
+  fu.light_count = int(block_lights);
 
   // The draw list.
   items.clear();
@@ -130,7 +135,7 @@ void Renderer::Impl::draw(const scene::Camera& camera, const RasterOptions& o) {
         size_t cells = size_t(item.cell_dims.x * item.cell_dims.y * item.cell_dims.z);
         stats.light_loop_passes += (item.lights_count + cells / 2) / cells;
       } else {
-        stats.light_loop_passes += key.light_loop == LightLoop::All ? light_of_slot.size() : item.lights_count;
+        stats.light_loop_passes += key.light_loop == LightLoop::All ? block_lights : item.lights_count;
       }
     } else {
       key.light_loop = LightLoop::All;
@@ -145,9 +150,10 @@ void Renderer::Impl::draw(const scene::Camera& camera, const RasterOptions& o) {
   upload_light_lists(caps.uniform_buffer_offset_alignment);
   stats.programs_cached = res.programs.size();
 
-  // Opaque and alpha-tested first, grouped by program; then blended ones
-  // that asked not to be sorted, in scene order; then the sorted ones, far
-  // to near.
+  // Opaque and alpha-tested first, grouped by program and near to far
+  // within it (the depth test then spares shading hidden fragments); then
+  // blended ones that asked not to be sorted, in scene order; then the
+  // sorted ones, far to near.
   auto rank = [&](const DrawItem& d) {
     const scene::Material& m = scene.materials[scene.instances[d.instance].material];
     if (m.alpha_mode != scene::AlphaMode::Blend) return 0;
@@ -156,7 +162,7 @@ void Renderer::Impl::draw(const scene::Camera& camera, const RasterOptions& o) {
   std::stable_sort(items.begin(), items.end(), [&](const DrawItem& a, const DrawItem& b) {
     int ra = rank(a), rb = rank(b);
     if (ra != rb) return ra < rb;
-    if (ra == 0) return a.program->id < b.program->id;
+    if (ra == 0) return a.program->id != b.program->id ? a.program->id < b.program->id : a.depth < b.depth;
     if (ra == 2) return a.depth > b.depth;
     return false;
   });
@@ -168,8 +174,6 @@ void Renderer::Impl::draw(const scene::Camera& camera, const RasterOptions& o) {
   glClearColor(bg.r, bg.g, bg.b, 1.0f);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  // The frame stays opaque: blending must not write its alpha.
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
   glEnable(GL_DEPTH_TEST);
   glFrontFace(GL_CCW);
   glCullFace(GL_BACK);
@@ -208,7 +212,7 @@ void Renderer::Impl::draw(const scene::Camera& camera, const RasterOptions& o) {
         glUniform1iv(p.u.cells, d.cell_dims.x * d.cell_dims.y * d.cell_dims.z, &cell_ranges[d.cells_begin]);
       }
       glBindBufferRange(GL_UNIFORM_BUFFER, kDrawLightBlockBinding, draw_light_ubo, GLintptr(d.list_offset),
-                        GLsizeiptr(limits.light_capacity) * 48);
+                        GLsizeiptr(limits.list_capacity) * 48);
     }
     if (p.key.debug_dropped)
       glUniform4uiv(p.u.dropped, GLsizei(dropped_words() / 4), &dropped[d.dropped_begin]);
@@ -220,9 +224,11 @@ void Renderer::Impl::draw(const scene::Camera& camera, const RasterOptions& o) {
     }
     if (m.alpha_mode == scene::AlphaMode::Blend) {
       glEnable(GL_BLEND);
-      // The frame's alpha is not kept (OpenMW: DST_ALPHA reads as one).
+      // The frame's alpha stays 1 (OpenMW's has none: DST_ALPHA reads as
+      // one), so the alpha factors keep it; masking alpha instead would
+      // cost a Mesa 22 leak per context (glColorMask with alpha off).
       GLenum dst = m.dst_blend == scene::BlendFactor::DstAlpha ? GL_ONE : blend_factor(m.dst_blend);
-      glBlendFunc(blend_factor(m.src_blend), dst);
+      glBlendFuncSeparate(blend_factor(m.src_blend), dst, GL_ZERO, GL_ONE);
     } else {
       glDisable(GL_BLEND);
     }
@@ -242,7 +248,6 @@ void Renderer::Impl::draw(const scene::Camera& camera, const RasterOptions& o) {
   glUseProgram(0);
   glDisable(GL_BLEND);
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDepthMask(GL_TRUE);
   for (int s = 0; s < kShaderSlots; ++s) glBindSampler(GLuint(s), 0);
   framebuffer.resolve();

@@ -109,7 +109,10 @@ struct Renderer::Impl {
   bool make_grid(DrawItem& item, const scene::Bounds& world, const RasterOptions& options);
   // Copies each List draw's lights into draw_light_ubo.
   void upload_light_lists(int alignment);
-  size_t dropped_words() const { return size_t((limits.light_capacity + 127) / 128) * 4; }
+  size_t dropped_words() const { return size_t((light_buffer_capacity(block_class) + 127) / 128) * 4; }
+  void set_dropped(uint32_t* words, int slot) const;
+  size_t block_lights = 0;  // lights in the frame's block (the first slots)
+  int block_class = 0;      // its FeatureKey::light_buffer
   size_t frame_max_lights = 8;
   std::vector<int> nearest_slots;        // NearestCamera: the frame's list
   std::vector<uint32_t> nearest_dropped; // and the lights it leaves out

@@ -7,34 +7,26 @@
 
 namespace lx::raster {
 
-namespace {
-
-void set_bit(uint32_t* words, int slot) { words[slot >> 5] |= 1u << (slot & 31); }
-
-}  // namespace
-
 void Renderer::Impl::pack_lights(const scene::Camera& camera, const RasterOptions& o) {
   const auto& lights = scene.lights;
-  size_t cap = size_t(limits.light_capacity);
-  std::vector<int> chosen(lights.size());
-  std::iota(chosen.begin(), chosen.end(), 0);
-  if (lights.size() > cap) {
-    warn("the scene has " + std::to_string(lights.size()) + " lights; the light buffer holds " + std::to_string(cap) +
-         ", so those farthest from the camera are left out");
-    std::stable_sort(chosen.begin(), chosen.end(), [&](int a, int b) {
+  // Every light gets a slot; draw lists copy theirs from here, so they can
+  // use any of them. The frame's block holds the first slots only: when
+  // there are more lights than it takes, the nearest to the camera go first.
+  size_t block_max = size_t(light_buffer_capacity(limits.light_buffer_classes - 1));
+  std::vector<int> order(lights.size());
+  std::iota(order.begin(), order.end(), 0);
+  if (lights.size() > block_max)
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
       if (lights[a].flags.off_by_default != lights[b].flags.off_by_default) return !lights[a].flags.off_by_default;
       return glm::distance(lights[a].position, camera.position) < glm::distance(lights[b].position, camera.position);
     });
-    chosen.resize(cap);
-    std::sort(chosen.begin(), chosen.end());
-  }
   slot_of_light.assign(lights.size(), -1);
-  light_of_slot = chosen;
-  light_data.assign(chosen.size() * 12, 0.0f);
-  slot_reach.assign(chosen.size(), 0.0f);
-  for (size_t s = 0; s < chosen.size(); ++s) {
-    const scene::PointLight& l = lights[chosen[s]];
-    slot_of_light[chosen[s]] = int(s);
+  light_of_slot = order;
+  light_data.assign(order.size() * 12, 0.0f);
+  slot_reach.assign(order.size(), 0.0f);
+  for (size_t s = 0; s < order.size(); ++s) {
+    const scene::PointLight& l = lights[order[s]];
+    slot_of_light[order[s]] = int(s);
     float* d = &light_data[s * 12];
     bool off = l.flags.off_by_default;
     float sign = l.flags.negative ? -1.0f : 1.0f;
@@ -49,19 +41,23 @@ void Renderer::Impl::pack_lights(const scene::Camera& camera, const RasterOption
     d[10] = l.flags.negative ? 1.0f : 0.0f;
     d[11] = off ? 1.0f : 0.0f;
   }
+  block_lights = std::min(order.size(), block_max);
+  block_class = 0;
+  while (size_t(light_buffer_capacity(block_class)) < block_lights) ++block_class;
   glBindBuffer(GL_UNIFORM_BUFFER, light_ubo);
-  if (!light_data.empty())
-    glBufferSubData(GL_UNIFORM_BUFFER, 0, GLsizeiptr(light_data.size() * sizeof(float)), light_data.data());
+  if (block_lights)
+    glBufferSubData(GL_UNIFORM_BUFFER, 0, GLsizeiptr(block_lights * 12 * sizeof(float)), light_data.data());
   glBindBuffer(GL_UNIFORM_BUFFER, 0);
-  stats.lights_uploaded = chosen.size();
+  stats.lights_uploaded = order.size();
 }
 
 void Renderer::Impl::begin_light_lists(const scene::Camera& camera, const RasterOptions& o) {
   frame_max_lights = o.max_lights;
-  if (o.light_mode != scene::LightMode::All && frame_max_lights > size_t(limits.light_capacity)) {
-    warn("max_lights " + std::to_string(o.max_lights) + " is above the " + std::to_string(limits.light_capacity) +
-         " a draw can take; using " + std::to_string(limits.light_capacity));
-    frame_max_lights = size_t(limits.light_capacity);
+  size_t cap = size_t(limits.list_capacity);
+  if (o.light_mode != scene::LightMode::All && frame_max_lights > cap) {
+    warn("max_lights " + std::to_string(o.max_lights) + " is above the " + std::to_string(cap) +
+         " a draw can take; using " + std::to_string(cap));
+    frame_max_lights = cap;
   }
   nearest_slots.clear();
   nearest_dropped.assign(dropped_words(), 0u);
@@ -71,11 +67,14 @@ void Renderer::Impl::begin_light_lists(const scene::Camera& camera, const Raster
   std::vector<bool> picked(scene.lights.size(), false);
   for (int i : pick) {
     picked[i] = true;
-    if (slot_of_light[i] >= 0) nearest_slots.push_back(slot_of_light[i]);
+    nearest_slots.push_back(slot_of_light[i]);
   }
   for (size_t i = 0; i < scene.lights.size(); ++i)
-    if (!picked[i] && !scene.lights[i].flags.off_by_default && slot_of_light[i] >= 0)
-      set_bit(nearest_dropped.data(), slot_of_light[i]);
+    if (!picked[i] && !scene.lights[i].flags.off_by_default) set_dropped(nearest_dropped.data(), slot_of_light[i]);
+}
+
+void Renderer::Impl::set_dropped(uint32_t* words, int slot) const {
+  if (slot >= 0 && size_t(slot) < block_lights) words[slot >> 5] |= 1u << (slot & 31);  // the debug loop's lights
 }
 
 LightLoop Renderer::Impl::assign_lights(DrawItem& item, const scene::Bounds& world, const scene::Camera& camera,
@@ -99,6 +98,15 @@ LightLoop Renderer::Impl::assign_lights(DrawItem& item, const scene::Bounds& wor
         light_index.push_back(int(s));
       }
       item.lights_count = light_index.size() - item.lights_begin;
+      if (item.lights_count > size_t(limits.list_capacity)) {
+        // More than a draw's block holds: loop over the frame's instead.
+        warn("instance '" + scene.instances[item.instance].source + "' is reached by " +
+             std::to_string(item.lights_count) + " lights, more than a draw list holds (" +
+             std::to_string(limits.list_capacity) + "); it loops over the frame's light buffer");
+        light_index.resize(item.lights_begin);
+        item.lights_count = 0;
+        return LightLoop::All;
+      }
       return LightLoop::List;
     }
     case scene::LightMode::PerObject: {
@@ -107,12 +115,11 @@ LightLoop Renderer::Impl::assign_lights(DrawItem& item, const scene::Bounds& wor
       size_t taken = 0;
       for (int i : ranked) {
         int s = slot_of_light[i];
-        if (s < 0) continue;
         if (taken < frame_max_lights) {
           light_index.push_back(s);
           ++taken;
         } else if (hatch) {
-          set_bit(&dropped[item.dropped_begin], s);
+          set_dropped(&dropped[item.dropped_begin], s);
         }
       }
       item.lights_count = taken;
@@ -160,7 +167,7 @@ bool Renderer::Impl::make_grid(DrawItem& item, const scene::Bounds& world, const
         cell_ranges.push_back(int(first << 16 | count));
       }
   size_t total = light_index.size() - item.lights_begin;
-  if (total > size_t(limits.light_capacity) || total >= 0xFFFF) {  // does not fit the block: keep the plain list
+  if (total > size_t(limits.list_capacity)) {  // does not fit the draw's block: keep the plain list
     light_index.resize(item.lights_begin);
     light_index.insert(light_index.end(), list.begin(), list.end());
     cell_ranges.resize(cells_begin);
@@ -189,7 +196,7 @@ void Renderer::Impl::upload_light_lists(int alignment) {
     }
   }
   // Every bound range spans the whole declared block, the last one too.
-  size_t need = draw_light_data.size() * sizeof(float) + size_t(limits.light_capacity) * kBytes;
+  size_t need = draw_light_data.size() * sizeof(float) + size_t(limits.list_capacity) * kBytes;
   glBindBuffer(GL_UNIFORM_BUFFER, draw_light_ubo);
   if (need > draw_light_capacity) {
     draw_light_capacity = need + need / 2;

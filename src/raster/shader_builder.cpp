@@ -26,15 +26,17 @@ ShaderSource compose_shader(const FeatureKey& key, const ShaderLimits& limits) {
   pieces::vertex_colors(c, key.vertex_colors);
   if (!key.lit) pieces::unlit(c);
   if (key.alpha_test) pieces::alpha_test(c, key.alpha_func);
-  if (key.uses_lights()) pieces::light_block(c, limits);
+  if (key.lit || key.needs_light_block()) pieces::light_struct(c);
+  if (key.needs_light_block()) pieces::light_block(c, light_buffer_capacity(key.light_buffer));
   if (key.lit) {
     pieces::attenuation(c, key.attenuation);
-    pieces::light_loop(c, key.light_loop);
+    pieces::light_loop(c, key.light_loop, limits);
   }
   pieces::lighting(c, key.lit);
   if (key.fog) pieces::fog(c);
   if (key.glow) pieces::light_glow(c, key.fog);
-  if (key.debug_lights) pieces::debug_lights(c, key.debug_dropped, limits);
+  if (key.debug_lights) pieces::debug_lights(c, key.debug_dropped, light_buffer_capacity(key.light_buffer));
+  if (!key.blended) pieces::opaque_output(c);
   return c.finish();
 }
 

@@ -13,7 +13,8 @@
 namespace lx::raster {
 
 struct ShaderLimits {
-  int light_capacity = 256;  // lights in the frame's block, and at most in a draw's list
+  int light_buffer_classes = 2;  // light_buffer size classes the driver's blocks allow (64, 256, 1024 lights)
+  int list_capacity = 256;       // lights in a draw's own block (a list, or a grid's lists end to end)
 };
 
 struct ShaderSource {
@@ -21,7 +22,7 @@ struct ShaderSource {
 };
 
 // Main-body stages, in the order they run.
-enum class Stage { Setup, Base, SurfaceAlpha, Dark, AlphaTest, Detail, Decal, Lighting, GlowMap, Fog, LightGlow, Debug, Count };
+enum class Stage { Setup, Base, SurfaceAlpha, Dark, AlphaTest, Detail, Decal, Lighting, GlowMap, Fog, LightGlow, Debug, Output, Count };
 
 class ShaderComposer {
  public:

@@ -104,4 +104,15 @@ TEST(ShaderCache, EveryFeatureCompiles) {
   }
 }
 
+TEST(Options, NamesParseBack) {
+  EXPECT_EQ(parse_attenuation("OpenMW"), scene::Attenuation::OpenMW);
+  EXPECT_EQ(parse_attenuation("vanilla"), scene::Attenuation::Vanilla);
+  EXPECT_EQ(parse_attenuation("physical"), scene::Attenuation::Physical);
+  EXPECT_FALSE(parse_attenuation("linear"));
+  EXPECT_EQ(parse_light_mode("per-object"), scene::LightMode::PerObject);
+  EXPECT_EQ(parse_light_mode("nearest-camera"), scene::LightMode::NearestCamera);
+  EXPECT_EQ(parse_light_mode("ALL"), scene::LightMode::All);
+  EXPECT_FALSE(parse_light_mode("per_object"));
+}
+
 }  // namespace lx::raster

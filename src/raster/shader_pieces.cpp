@@ -104,12 +104,16 @@ void alpha_test(ShaderComposer& c, scene::CompareFunc func) {
   c.fs_main(Stage::AlphaTest, "  if (!alpha_passes(c.a * 255.0, u_alpha_ref * 255.0)) discard;\n");
 }
 
-void light_block(ShaderComposer& c, const ShaderLimits& limits) {
-  c.define("LIGHT_CAPACITY", std::to_string(limits.light_capacity));
-  // 48 bytes a light (std140): position and influence radius, signed colour
-  // and effective radius, glow radius / glow strength / negative / hidden.
-  c.fs_decl(R"(struct Light { vec4 position_inv_cut; vec4 color_r3; vec4 extra; };
-layout(std140) uniform Lights { Light u_lights[LIGHT_CAPACITY]; };
+void light_struct(ShaderComposer& c) {
+  // 48 bytes a light (std140): position and 1 / influence radius, signed
+  // colour and effective radius / 3, glow radius / glow strength / negative
+  // / hidden.
+  c.fs_decl("struct Light { vec4 position_inv_cut; vec4 color_r3; vec4 extra; };\n");
+}
+
+void light_block(ShaderComposer& c, int capacity) {
+  c.define("LIGHT_CAPACITY", std::to_string(capacity));
+  c.fs_decl(R"(layout(std140) uniform Lights { Light u_lights[LIGHT_CAPACITY]; };
 uniform int u_light_count;
 )");
 }
@@ -154,7 +158,7 @@ void attenuation(ShaderComposer& c, scene::Attenuation mode) {
 )");
 }
 
-void light_loop(ShaderComposer& c, LightLoop loop) {
+void light_loop(ShaderComposer& c, LightLoop loop, const ShaderLimits& limits) {
   if (loop == LightLoop::All) {
     c.fs_decl(R"(vec3 point_lights(vec3 p, vec3 n) {
   vec3 sum = vec3(0.0);
@@ -164,7 +168,8 @@ void light_loop(ShaderComposer& c, LightLoop loop) {
 )");
     return;
   }
-  c.fs_decl("layout(std140) uniform DrawLights { Light u_draw_lights[LIGHT_CAPACITY]; };\n");
+  c.define("LIST_CAPACITY", std::to_string(limits.list_capacity));
+  c.fs_decl("layout(std140) uniform DrawLights { Light u_draw_lights[LIST_CAPACITY]; };\n");
   if (loop == LightLoop::List) {
     c.fs_decl(R"(uniform int u_draw_light_count;
 vec3 point_lights(vec3 p, vec3 n) {
@@ -247,10 +252,10 @@ void light_glow(ShaderComposer& c, bool fog) {
   c.fs_main(Stage::LightGlow, "  c.rgb += light_glow(ray_origin, view_dir, frag_dist);\n");
 }
 
-void debug_lights(ShaderComposer& c, bool dropped, const ShaderLimits& limits) {
+void debug_lights(ShaderComposer& c, bool dropped, int capacity) {
   c.fs_decl("uniform float u_debug_radius;\n");
   if (dropped) {
-    c.define("DROPPED_VECTORS", std::to_string((limits.light_capacity + 127) / 128));
+    c.define("DROPPED_VECTORS", std::to_string((capacity + 127) / 128));
     c.fs_decl(R"(uniform uvec4 u_dropped[DROPPED_VECTORS];
 bool light_dropped(int i) { return (u_dropped[i >> 7][(i >> 5) & 3] & (1u << uint(i & 31))) != 0u; }
 )");
@@ -281,6 +286,12 @@ bool light_dropped(int i) { return (u_dropped[i >> 7][(i >> 5) & 3] & (1u << uin
 }
 )");
   c.fs_main(Stage::Debug, "  c.rgb = debug_lights(clamp(c.rgb, 0.0, 1.0), ray_origin, view_dir, frag_dist);\n");
+}
+
+void opaque_output(ShaderComposer& c) {
+  // The frame stays opaque: what is not blended writes alpha 1 (blended
+  // draws leave the frame's alpha alone through their alpha blend factors).
+  c.fs_main(Stage::Output, "  c.a = 1.0;\n");
 }
 
 }  // namespace lx::raster::pieces

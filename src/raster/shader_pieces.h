@@ -11,12 +11,14 @@ void texture(ShaderComposer& c, ShaderSlot slot, int uv);  // sampler + its pipe
 void vertex_colors(ShaderComposer& c, VertexColors mode);
 void unlit(ShaderComposer& c);
 void alpha_test(ShaderComposer& c, scene::CompareFunc func);
-void light_block(ShaderComposer& c, const ShaderLimits& limits);  // the light buffer
+void light_struct(ShaderComposer& c);                 // one light's 48 bytes
+void light_block(ShaderComposer& c, int capacity);    // the frame's lights
 void attenuation(ShaderComposer& c, scene::Attenuation mode);
-void light_loop(ShaderComposer& c, LightLoop loop);
+void light_loop(ShaderComposer& c, LightLoop loop, const ShaderLimits& limits);
 void lighting(ShaderComposer& c, bool lit);
 void fog(ShaderComposer& c);
 void light_glow(ShaderComposer& c, bool fog);
-void debug_lights(ShaderComposer& c, bool dropped, const ShaderLimits& limits);
+void debug_lights(ShaderComposer& c, bool dropped, int capacity);
+void opaque_output(ShaderComposer& c);
 
 }  // namespace lx::raster::pieces

@@ -68,6 +68,8 @@ void floor_and_ceiling(Placer& p, float hx, float hy) {
     for (float x = -hx + kCeilingSize / 2; x < hx; x += kCeilingSize) p.add(ids::kCeiling, x, y, kWallHeight);
 }
 
+static_assert(kHallWallHeight == kWallHeight, "the hall is one wall piece high");
+
 constexpr float kTorchHeight = 288;
 constexpr float kBannerHeight = 480;
 

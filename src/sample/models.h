@@ -51,7 +51,6 @@ inline constexpr float kTableLength = 160, kTableDepth = 96;
 inline constexpr float kCrateSize = 96;
 inline constexpr float kBarrelHeight = 112;
 inline constexpr float kRugLength = 512, kRugWidth = 256;  // along X, along Y
-inline constexpr float kHutFloorHeight = 0;   // the hut's walls reach down to -96 to meet slopes
 inline constexpr float kDockLength = 768;     // from its origin along +Y, deck top at 0
 
 }  // namespace lx::sample
