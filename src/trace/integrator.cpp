@@ -29,10 +29,13 @@ glm::vec3 bounce_light(const RenderContext& ctx, const SurfacePoint& x0, const s
   for (int k = 1; k <= o.bounces; ++k) {
     glm::vec3 beta = gamma * c.diffuse;  // radiance at the next vertex -> lit at the first hit
     if (!any_positive(beta)) break;
+    // Bounces leave on the side the ray came from, whichever way the
+    // shading normal of a two-sided back face points.
+    glm::vec3 nb = glm::dot(x.normal, x.geo_normal) < 0.0f ? -x.normal : x.normal;
     glm::vec3 tx, ty;
-    orthonormal_basis(x.normal, tx, ty);
+    orthonormal_basis(nb, tx, ty);
     glm::vec3 local = cosine_hemisphere(sampler.get2d(dim::bsdf(static_cast<uint32_t>(k)), sample));
-    glm::vec3 wi = glm::normalize(local.x * tx + local.y * ty + local.z * x.normal);
+    glm::vec3 wi = glm::normalize(local.x * tx + local.y * ty + local.z * nb);
     if (glm::dot(wi, x.geo_normal) <= 0.0f) break;  // below the true surface
     float pdf = local.z / kPi;
     glm::vec3 origin = offset_origin(x, wi);

@@ -124,7 +124,10 @@ SurfacePoint surface_point(const TraceScene& s, unsigned instance, unsigned prim
   if (cos_i > 0.0f) {
     sp.back_face = true;
     sp.geo_normal = -sp.geo_normal;
-    sp.normal = -sp.normal;
+    // Vertex normals are kept on the back of a two-sided surface: the game's
+    // fixed-function lighting (and the rasterizer) light both sides with the
+    // normal the mesh gives. Without them, the geometric one faces the eye.
+    if (!sp.inst->info->normals) sp.normal = -sp.normal;
   }
   sp.footprint = cone_width_at_hit / std::max(std::abs(cos_i), 1e-3f);
   if (sp.inst->info->colors) {

@@ -48,7 +48,7 @@ struct SurfacePoint {
   const MaterialInfo* material = nullptr;
   glm::vec3 position{0.0f};
   glm::vec3 geo_normal{0.0f, 0.0f, 1.0f};  // unit, turned to face the ray's origin
-  glm::vec3 normal{0.0f, 0.0f, 1.0f};      // shading normal, unit, turned with geo_normal
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};      // shading normal, unit: the mesh's (not turned on back faces), else geo_normal
   bool back_face = false;                  // the ray met the clockwise side
   bool has_color = false;
   glm::vec4 vertex_color{1.0f};
