@@ -19,6 +19,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   app.require_subcommand(1);
   bool quiet = false;
   app.add_flag("-q,--quiet", quiet, "No progress output");
+  app.fallthrough();  // --quiet anywhere on the line, after the subcommand too
   app.parse_complete_callback([&] { Progress::set_quiet(quiet); });
 
   add_info(app, ctx);

@@ -1,0 +1,139 @@
+#include "lx/render_options.h"
+
+#include <cmath>
+#include <cstdlib>
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "scene/camera.h"
+
+namespace lx::cli {
+
+void add_render_options(CLI::App* cmd, RenderChoices& c) {
+  cmd->add_option("--renderer", c.renderer, "raster (OpenGL), trace (CPU ray tracer) or compare (both and their difference)")
+      ->check(CLI::IsMember({"raster", "trace", "compare"}));
+  cmd->add_option("-o,--out", c.out, "Output PNG");
+  cmd->add_flag("--window", c.window, "Open an interactive window instead (rasterizer; needs a display)");
+  cmd->add_option("--width", c.width, "Image width")->check(CLI::Range(1, 16384));
+  cmd->add_option("--height", c.height, "Image height")->check(CLI::Range(1, 16384));
+  cmd->add_option("--camera", c.camera, "Eye position X,Y,Z (world units; needs --look-at)");
+  cmd->add_option("--look-at", c.look_at, "Point the camera looks at, X,Y,Z");
+  cmd->add_option("--fov", c.fov, "Vertical field of view, degrees")->check(CLI::Range(1.0f, 170.0f));
+  cmd->add_option("--view", c.view, "Framing without --camera: auto (inside interiors, above exteriors) or top (orthographic map)")
+      ->check(CLI::IsMember({"auto", "top"}));
+  cmd->add_option("--attenuation", c.attenuation, "vanilla (Morrowind), openmw or physical");
+  cmd->add_option("--light-mode", c.light_mode, "all, per-object (OpenMW's choice) or nearest-camera (the original engine's)");
+  cmd->add_option("--max-lights", c.max_lights, "Lights per object in per-object and nearest-camera modes")
+      ->check(CLI::Range(size_t(1), size_t(1024)));
+  cmd->add_flag("--no-fog", c.no_fog, "Ignore the cell's fog");
+  auto* r = "Rasterizer";
+  cmd->add_option("--msaa", c.msaa, "Samples per pixel (clamped to the driver's limit)")->check(CLI::Range(1, 64))->group(r);
+  cmd->add_flag("--debug-lights", c.debug_lights, "Draw every light as a ball in its colour")->group(r);
+  cmd->add_flag("--glow", c.glow, "A soft halo around each light")->group(r);
+  cmd->add_option("--anisotropy", c.anisotropy, "Anisotropic filtering, 1 (off) to the driver's limit")
+      ->check(CLI::Range(1.0f, 16.0f))->group(r);
+  auto* t = "Ray tracer";
+  cmd->add_option("--shadows", c.shadows, "none, hard or soft")->group(t);
+  cmd->add_option("--area-mode", c.area_mode, "area (light from each sample point) or soft-shadow (centre light times the visible fraction)")->group(t);
+  cmd->add_option("--light-sampling", c.light_sampling, "cone (uniform solid angle) or uniform-area (naive, for comparison)")->group(t);
+  cmd->add_option("--sequence", c.sequence, "sobol, sobol-owen or random")->group(t);
+  cmd->add_option("--spp", c.spp, "Pixel samples")->check(CLI::Range(1, 65536))->group(t);
+  cmd->add_option("--light-samples", c.light_samples, "Shadow rays per light per pixel sample")->check(CLI::Range(1, 65536))->group(t);
+  cmd->add_option("--bounces", c.bounces, "Diffuse bounces (path tracing)")->check(CLI::Range(0, 64))->group(t);
+  cmd->add_option("--seed", c.seed, "Sample seed (the image depends on it, never on the thread count)")->group(t);
+  cmd->add_option("--light-size", c.light_size, "Emitter radius of every light, world units (default: from its model)")
+      ->check(CLI::Range(0.0f, 100000.0f))->group(t);
+  cmd->add_option("--progressive", c.progressive, "One sample per pixel a pass; rewrite --out every N passes")
+      ->check(CLI::Range(0, 65536))->group(t);
+  cmd->add_option("--threads", c.threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024))->group(t);
+  cmd->add_option("--exr", c.exr, "Also write the float image (OpenEXR)")->group(t);
+  cmd->add_option("--compare-tolerance", c.compare_tolerance, "compare: channel difference the difference panel ignores")
+      ->check(CLI::Range(0, 255))->group(t);
+}
+
+glm::vec3 parse_point(const std::string& text, const char* option) {
+  glm::vec3 p;
+  size_t start = 0;
+  for (int i = 0; i < 3; ++i) {
+    size_t comma = text.find(',', start);
+    if ((i < 2) != (comma != std::string::npos))
+      throw Error(fmt::format("{} '{}': expected three numbers X,Y,Z", option, text));
+    std::string part = text.substr(start, i < 2 ? comma - start : std::string::npos);
+    while (!part.empty() && part.front() == ' ') part.erase(part.begin());
+    while (!part.empty() && part.back() == ' ') part.pop_back();
+    char* end = nullptr;
+    p[i] = std::strtof(part.c_str(), &end);
+    if (part.empty() || end != part.c_str() + part.size() || !std::isfinite(p[i]))
+      throw Error(fmt::format("{} '{}': '{}' is not a number", option, text, part));
+    start = comma + 1;
+  }
+  return p;
+}
+
+scene::Camera choose_camera(const scene::Scene& s, const RenderChoices& c) {
+  if (!c.camera.empty() || !c.look_at.empty()) {
+    if (!c.camera.empty()) parse_point(c.camera, "--camera");  // a malformed one is the first thing to say
+    if (c.camera.empty() || c.look_at.empty()) throw Error("--camera and --look-at go together");
+    glm::vec3 eye = parse_point(c.camera, "--camera"), target = parse_point(c.look_at, "--look-at");
+    if (glm::distance(eye, target) < 1e-3f) throw Error("--camera and --look-at are the same point");
+    return scene::look_at(s, eye, target, c.fov.value_or(60.0f));
+  }
+  scene::View view = *scene::parse_view(c.view);
+  scene::Camera cam = scene::frame_camera(s, view, float(c.width) / float(c.height));
+  if (c.fov && !cam.orthographic) cam.fov_degrees = *c.fov;
+  return cam;
+}
+
+namespace {
+
+template <typename T, typename Parse>
+T choice(const std::string& value, const char* option, const char* names, Parse parse) {
+  auto v = parse(value);
+  if (!v) throw Error(fmt::format("{} '{}': expected one of {}", option, value, names));
+  return *v;
+}
+
+}  // namespace
+
+raster::RasterOptions raster_options(const RenderChoices& c) {
+  raster::RasterOptions o;
+  o.width = c.width;
+  o.height = c.height;
+  o.msaa = c.msaa;
+  o.attenuation = choice<scene::Attenuation>(c.attenuation, "--attenuation", "vanilla, openmw, physical",
+                                             raster::parse_attenuation);
+  o.light_mode = choice<scene::LightMode>(c.light_mode, "--light-mode", "all, per-object, nearest-camera",
+                                          raster::parse_light_mode);
+  o.max_lights = c.max_lights;
+  o.fog = !c.no_fog;
+  o.debug_lights = c.debug_lights;
+  o.glow = c.glow;
+  o.anisotropy = c.anisotropy;
+  return o;
+}
+
+trace::TraceOptions trace_options(const RenderChoices& c) {
+  trace::TraceOptions o;
+  raster::RasterOptions shared = raster_options(c);
+  o.width = c.width;
+  o.height = c.height;
+  o.attenuation = shared.attenuation;
+  o.light_mode = shared.light_mode;
+  o.max_lights = c.max_lights;
+  o.shadows = choice<trace::Shadows>(c.shadows, "--shadows", "none, hard, soft", trace::parse_shadows);
+  o.area_mode = choice<trace::AreaMode>(c.area_mode, "--area-mode", "area, soft-shadow", trace::parse_area_mode);
+  o.light_sampling = choice<trace::LightSampling>(c.light_sampling, "--light-sampling", "cone, uniform-area",
+                                                  trace::parse_light_sampling);
+  o.sequence = choice<trace::SampleSequence>(c.sequence, "--sequence", "sobol, sobol-owen, random", trace::parse_sequence);
+  o.spp = c.spp;
+  o.light_samples = c.light_samples;
+  o.bounces = c.bounces;
+  o.seed = c.seed;
+  o.light_size = c.light_size;
+  o.progressive_every = c.progressive;
+  o.threads = c.threads;
+  return o;
+}
+
+}  // namespace lx::cli
