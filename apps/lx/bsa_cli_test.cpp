@@ -62,6 +62,13 @@ TEST(BsaCli, BadArchivesExitOneWithTheReason) {
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("version 0x67: an Oblivion archive"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty());
+  // lx info sends any archive magic to the BSA reader, which names the game.
+  r = test::run_lx({"info", (root / "bsa/not_tes3/ortham_oblivion_blank.bsa").string()});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("an Oblivion archive"), std::string::npos) << r.err;
+  r = test::run_lx({"info", (root / "bsa/not_tes3/bsa_rs_fo4_guess.ba2").string()});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("a Fallout 4"), std::string::npos) << r.err;
   r = test::run_lx({"bsa", "list", (root / "bsa/no-such.bsa").string()});
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("no-such.bsa"), std::string::npos);

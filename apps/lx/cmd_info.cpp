@@ -14,7 +14,10 @@ std::string detect_format(Bytes b) {
                                                   [](char c, uint8_t u) { return static_cast<uint8_t>(c) == u; });
   };
   if (starts("TES3")) return "esm";
-  if (starts(std::string_view("\x00\x01\x00\x00", 4))) return "bsa";
+  // Oblivion-to-Skyrim BSAs and Fallout 4 BA2s go to the BSA reader too:
+  // it names the game they belong to instead of "unknown format".
+  if (starts(std::string_view("\x00\x01\x00\x00", 4)) || starts(std::string_view("BSA\0", 4)) || starts("BTDX"))
+    return "bsa";
   if (starts("NetImmerse File Format") || starts("Gamebryo File Format")) return "nif";
   if (starts("DDS ")) return "dds";
   if (starts("\x89PNG\r\n\x1a\n")) return "png";
