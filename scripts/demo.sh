@@ -22,8 +22,10 @@ step "lx bsa list $data/lxsample.bsa   (first entries)"
 step "lx nif tree (a wall torch, from inside the archive)"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-"$lx" bsa extract "$data/lxsample.bsa" "$tmp" --match 'meshes\lx\torch*' >/dev/null
-"$lx" nif tree "$(find "$tmp" -iname '*.nif' | head -n 1)"
+"$lx" bsa extract "$data/lxsample.bsa" "$tmp" --match 'meshes\lx\wall_torch*' >/dev/null
+torch=$(find "$tmp" -iname '*.nif' | head -n 1)
+[[ -n "$torch" ]] || { echo "demo: the sample archive holds no wall torch" >&2; exit 1; }
+"$lx" nif tree "$torch"
 
 cfg=(--openmw-cfg "$data/openmw.cfg")
 step "lx cells"
