@@ -1,6 +1,8 @@
 // Material state: MSAA, alpha test, blending and its order, culling, depth.
 #include <gtest/gtest.h>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "raster/raster_test_util.h"
 
 namespace lx::raster {
@@ -180,6 +182,39 @@ TEST(DrawState, DepthTestAndWriteFollowTheMaterial) {
   s.materials[near_mat].depth_write = false;  // leaves no depth behind
   Renderer r(test::context(), s, nullptr);
   EXPECT_EQ(test::rgb(r.render(test::top_down(W, H), o), W / 2, H / 2), glm::ivec3(0, 255, 0));
+}
+
+// Terrain layers are coplanar overlays drawn by other programs than their
+// base: the LEQUAL test must let each cover it completely. (llvmpipe puts
+// the vertex at the same depth in every program even without `invariant
+// gl_Position`; drivers that reorder the arithmetic need it, so the shaders
+// declare it.)
+TEST(DrawState, CoplanarOverlayCoversItsBaseEverywhere) {
+  scene::Scene s;
+  scene::Mesh base = test::quad(60, 0);
+  // Tilted, so that depth varies across the quad.
+  glm::mat4 tilt = glm::rotate(glm::mat4(1.0f), 0.6f, glm::vec3(1, 0.3f, 0));
+  scene::Mesh over = base;
+  over.colors.assign(over.positions.size(), glm::vec4(0, 1, 0, 1));  // emissive green, alpha 1
+  scene::Material lit;  // lit and untextured: another program than the overlay's
+  lit.diffuse = {1, 0, 0};
+  scene::Material layer = test::unlit({0, 1, 0});
+  layer.vertex_colors = scene::VertexColorMode::Emissive;
+  layer.alpha_mode = scene::AlphaMode::Blend;
+  layer.depth_write = false;
+  layer.sort = false;
+  test::add_instance(s, test::add_mesh(s, base), test::add_material(s, lit), tilt);
+  test::add_instance(s, test::add_mesh(s, over), test::add_material(s, layer), tilt);
+  s.instances[1].overlay_of = 0;
+  Renderer r(test::context(), s, nullptr);
+  Image img = r.render(test::top_down(W, H), test::small(W, H));
+  int green = 0, red = 0;
+  for (size_t i = 0; i < img.pixels.size(); i += 4) {
+    green += img.pixels[i + 1] > 200 && img.pixels[i] < 50;
+    red += img.pixels[i] > 20 && img.pixels[i + 1] < 200;
+  }
+  EXPECT_GT(green, W * H / 8);
+  EXPECT_EQ(red, 0) << "the base showed through the overlay";
 }
 
 TEST(DrawState, WireframeDrawsOnlyEdges) {

@@ -11,7 +11,10 @@ std::string uv_name(int set) { return "v_uv" + std::to_string(set); }
 }  // namespace
 
 void common(ShaderComposer& c, bool orthographic) {
-  c.vs_decl(R"(layout(location = 0) in vec3 a_position;
+  // invariant: every program puts a vertex at the same depth, so that
+  // coplanar layers (terrain) pass the LEQUAL test over their base.
+  c.vs_decl(R"(invariant gl_Position;
+layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;

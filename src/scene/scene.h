@@ -110,6 +110,12 @@ struct Instance {
   glm::mat4 transform{1.0f};  // mesh space to world space
   std::string source;         // what placed it (a reference ID), for messages
   bool placeholder = false;   // stands in for a missing model
+  // A coplanar layer over instance `overlay_of` (terrain texture layers):
+  // same transform, a mesh with the same positions and triangles, a
+  // blended material. Drawn after its base in scene order; a renderer that
+  // cannot draw coincident surfaces (the ray tracer) composites it at each
+  // hit on the base, at the same triangle and barycentrics. -1: none.
+  int overlay_of = -1;
 };
 
 struct LightFlags {

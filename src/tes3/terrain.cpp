@@ -1,5 +1,6 @@
 #include "tes3/terrain.h"
 
+#include <algorithm>
 #include <map>
 
 namespace lx::tes3 {
@@ -37,49 +38,109 @@ TerrainStats add_terrain(const World& world, int32_t cx, int32_t cy, SceneModels
   };
   bool colored = land.colors_valid();
 
-  // Tiles grouped by the texture file they show.
-  std::map<std::string, std::vector<std::pair<int, int>>> groups;
-  for (int ty = 0; ty < kTiles; ++ty)
-    for (int tx = 0; tx < kTiles; ++tx) {
-      uint16_t v = land.textures_valid() ? (*land.textures)[static_cast<size_t>(ty) * kTiles + tx] : 0;
-      std::string file = "_land_default.dds";
-      if (v > 0) {
-        if (auto t = world.land_texture(ml->file, v)) file = *t;
+  // The texture file of tile (tx, ty), -1..16 reaching into the neighbours
+  // so that layers blend across cell edges; a missing neighbour lends the
+  // cell's own edge tile.
+  auto tile_file = [&](int tx, int ty) -> std::string {
+    int ncx = cx, ncy = cy;
+    if (tx < 0 || tx >= kTiles || ty < 0 || ty >= kTiles) {
+      int ox = tx < 0 ? -1 : (tx >= kTiles ? 1 : 0), oy = ty < 0 ? -1 : (ty >= kTiles ? 1 : 0);
+      const MergedLand* n = world.land(cx + ox, cy + oy);
+      if (n && n->land.textures_valid()) {
+        ncx += ox;
+        ncy += oy;
+        tx -= ox * kTiles;
+        ty -= oy * kTiles;
+      } else {
+        tx = std::clamp(tx, 0, kTiles - 1);
+        ty = std::clamp(ty, 0, kTiles - 1);
       }
-      groups[file].push_back({tx, ty});
+    }
+    const MergedLand* l = (ncx == cx && ncy == cy) ? ml : world.land(ncx, ncy);
+    uint16_t v = l->land.textures_valid() ? (*l->land.textures)[static_cast<size_t>(ty) * kTiles + tx] : 0;
+    if (v > 0)
+      if (auto t = world.land_texture(l->file, v)) return *t;
+    return "_land_default.dds";
+  };
+
+  // Each vertex takes its weight for a texture from the tiles it touches:
+  // one inside a tile, two on an edge, four at a corner. Interpolated over
+  // the quads, that blends neighbouring textures across the 256 units
+  // around each tile edge, as OpenMW's 2x-upscaled, filtered blend map does
+  // (its quarter-tile shift is not reproduced).
+  std::map<std::string, std::vector<float>> weight;  // per texture, per vertex
+  for (int y = 0; y < kSide; ++y)
+    for (int x = 0; x < kSide; ++x) {
+      int xs[2] = {x / kQuadsPerTile, x / kQuadsPerTile}, ys[2] = {y / kQuadsPerTile, y / kQuadsPerTile};
+      int nx = 1, ny = 1;
+      if (x % kQuadsPerTile == 0) xs[0] = x / kQuadsPerTile - 1, nx = 2;
+      if (y % kQuadsPerTile == 0) ys[0] = y / kQuadsPerTile - 1, ny = 2;
+      float share = 1.0f / float(nx * ny);
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          auto& w = weight[tile_file(xs[i], ys[j])];
+          if (w.empty()) w.assign(esm::kLandVertices, 0.0f);
+          w[static_cast<size_t>(y) * kSide + x] += share;
+        }
     }
 
-  for (const auto& [file, tiles] : groups) {
-    scene::Mesh mesh;
-    mesh.name = "terrain " + file;
-    mesh.uvs.resize(1);
-    for (auto [tx, ty] : tiles) {
-      uint32_t base = static_cast<uint32_t>(mesh.positions.size());
-      for (int qy = 0; qy <= kQuadsPerTile; ++qy)
-        for (int qx = 0; qx <= kQuadsPerTile; ++qx) {
-          int x = tx * kQuadsPerTile + qx, y = ty * kQuadsPerTile + qy;
-          mesh.positions.push_back(origin + glm::vec3(x * kSpacing, y * kSpacing, at(x, y)));
-          mesh.normals.push_back(normal(x, y));
-          // One texture repeat per 512-unit tile; v grows southwards (v = 0 is the image top).
-          mesh.uvs[0].push_back({x * kSpacing / kTileSize, -(y * kSpacing) / kTileSize});
-          if (colored) {
-            size_t i = (static_cast<size_t>(y) * kSide + x) * 3;
-            mesh.colors.push_back({land.colors[i] / 255.0f, land.colors[i + 1] / 255.0f, land.colors[i + 2] / 255.0f, 1});
-          }
-        }
-      constexpr uint32_t row = kQuadsPerTile + 1;
-      for (uint32_t qy = 0; qy < kQuadsPerTile; ++qy)
-        for (uint32_t qx = 0; qx < kQuadsPerTile; ++qx) {
-          uint32_t a = base + qy * row + qx, b = a + 1, c = a + row, d = c + 1;
-          // Counter-clockwise seen from above (+Z).
-          for (uint32_t i : {a, b, d, a, d, c}) mesh.indices.push_back(i);
-        }
+  // Layer order: the texture with the most weight is the opaque base; the
+  // others follow by name, each blended over what is below with alpha
+  // w_k / (w_0 + ... + w_k), so that the result is exactly sum w_k T_k.
+  std::vector<std::string> order;
+  for (const auto& [file, w] : weight) order.push_back(file);
+  auto total = [&](const std::string& f) {
+    double t = 0;
+    for (float v : weight[f]) t += v;
+    return t;
+  };
+  auto heaviest = std::max_element(order.begin(), order.end(),
+                                    [&](const std::string& a, const std::string& b) { return total(a) < total(b); });
+  std::rotate(order.begin(), heaviest, heaviest + 1);
+
+  scene::Mesh grid;
+  grid.uvs.resize(1);
+  for (int y = 0; y < kSide; ++y)
+    for (int x = 0; x < kSide; ++x) {
+      grid.positions.push_back(origin + glm::vec3(x * kSpacing, y * kSpacing, at(x, y)));
+      grid.normals.push_back(normal(x, y));
+      // One texture repeat per 512-unit tile; v grows southwards (v = 0 is the image top).
+      grid.uvs[0].push_back({x * kSpacing / kTileSize, -(y * kSpacing) / kTileSize});
     }
-    mesh.compute_bounds();
+  for (uint32_t qy = 0; qy + 1 < kSide; ++qy)
+    for (uint32_t qx = 0; qx + 1 < kSide; ++qx) {
+      uint32_t a = qy * kSide + qx, b = a + 1, c = a + kSide, d = c + 1;
+      // Counter-clockwise seen from above (+Z).
+      for (uint32_t i : {a, b, d, a, d, c}) grid.indices.push_back(i);
+    }
+  grid.compute_bounds();
+
+  std::vector<float> below(esm::kLandVertices, 0.0f);  // sum of the weights of the layers so far
+  int base_instance = -1;
+  for (size_t k = 0; k < order.size(); ++k) {
+    const std::string& file = order[k];
+    const std::vector<float>& w = weight[file];
+    scene::Mesh mesh = grid;
+    mesh.name = "terrain " + file;
+    mesh.colors.resize(esm::kLandVertices);
+    for (size_t i = 0; i < esm::kLandVertices; ++i) {
+      below[i] += w[i];
+      float alpha = k == 0 ? 1.0f : (below[i] > 0.0f ? w[i] / below[i] : 0.0f);
+      glm::vec3 rgb(1.0f);
+      if (colored) rgb = glm::vec3(land.colors[i * 3], land.colors[i * 3 + 1], land.colors[i * 3 + 2]) / 255.0f;
+      mesh.colors[i] = glm::vec4(rgb, alpha);
+    }
     scene::Material mat;
     mat.name = mesh.name;
-    mat.vertex_colors = colored ? scene::VertexColorMode::AmbientDiffuse : scene::VertexColorMode::Ignore;
+    mat.vertex_colors = scene::VertexColorMode::AmbientDiffuse;  // VCLR, and the layer's weight as alpha
     mat.slot(scene::TextureSlot::Base).texture = models.texture(file);
+    if (k > 0) {
+      mat.alpha_mode = scene::AlphaMode::Blend;
+      mat.src_blend = scene::BlendFactor::SrcAlpha;
+      mat.dst_blend = scene::BlendFactor::InvSrcAlpha;
+      mat.depth_write = false;
+      mat.sort = false;  // layer order is what makes the weights add up
+    }
     stats.triangles += mesh.triangle_count();
     int mi = static_cast<int>(scene.meshes.size());
     scene.meshes.push_back(std::move(mesh));
@@ -89,10 +150,12 @@ TerrainStats add_terrain(const World& world, int32_t cx, int32_t cy, SceneModels
     inst.mesh = mi;
     inst.material = ma;
     inst.source = "LAND " + std::to_string(cx) + "," + std::to_string(cy);
+    if (k > 0) inst.overlay_of = base_instance;
     scene.instances.push_back(inst);
+    if (k == 0) base_instance = static_cast<int>(scene.instances.size()) - 1;
     ++stats.meshes;
   }
-  stats.textures = groups.size();
+  stats.textures = order.size();
   return stats;
 }
 

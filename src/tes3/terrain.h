@@ -1,9 +1,10 @@
 // LAND to scene meshes: 65x65 vertices a cell, 128 units apart, heights
 // already in world units; VNML normals (computed from the heights when the
-// record has none); VCLR vertex colours; and the 16x16 texture grid. Each
-// texture the cell uses becomes one mesh of the tiles that use it, so that a
-// renderer needs no terrain-specific path. Tiles meet with a hard edge: the
-// game's blended transitions are not reproduced (yet).
+// record has none); VCLR vertex colours; and the 16x16 texture grid,
+// blended: each texture the cell's tiles (and the neighbours' edge tiles)
+// use becomes one full-grid layer whose vertex alpha is its weight, the
+// heaviest opaque at the bottom and the others coplanar overlays
+// (scene::Instance::overlay_of) blended over it in order.
 #pragma once
 
 #include "scene/scene.h"

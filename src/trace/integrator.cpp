@@ -126,6 +126,18 @@ glm::vec3 resolve_camera_sample(const RenderContext& ctx, const Tracer::Ray& ray
     if (sp.back_face && !m.two_sided) continue;  // culled, as the rasterizer culls
     SurfaceLook look = surface_look(sp);
     glm::vec3 c = shade(ctx, sp, look, sampler, sample, rays);
+    // Coplanar layers over this surface, in scene order, as the rasterizer
+    // blends them over it (clamped writes).
+    for (unsigned o : ctx.scene.instances[h.instance].overlays) {
+      SurfacePoint so = surface_point(ctx.scene, o, h.prim, h.u, h.v, ray.dir, ctx.cone_width + h.t * ctx.cone_spread);
+      SurfaceLook lo = surface_look(so);
+      if (lo.color.a <= 0.0f) continue;
+      const scene::Material& om = so.material->material;
+      glm::vec4 src = glm::clamp(glm::vec4(shade(ctx, so, lo, sampler, sample, rays), lo.color.a), 0.0f, 1.0f);
+      glm::vec3 dst = glm::clamp(c, 0.0f, 1.0f);
+      c = glm::clamp(glm::vec3(src) * blend_factor(om.src_blend, src, dst) + dst * blend_factor(om.dst_blend, src, dst),
+                     0.0f, 1.0f);
+    }
     if (sp.material->blend && nlayers < kMaxLayers) {
       layers[nlayers++] = {glm::vec4(c, look.color.a), m.src_blend, m.dst_blend};
       continue;

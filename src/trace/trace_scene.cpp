@@ -119,6 +119,26 @@ void TraceScene::build(const scene::Scene& sc, const scene::TextureDecoder& deco
     material_used[mat] = true;
   }
 
+  // Overlays: kept out of the BVH and listed on their base, when the base
+  // is valid, comes earlier, and has the same vertices and triangles (they are shaded at
+  // the base's triangle and barycentrics).
+  for (size_t i = 0; i < sc.instances.size(); ++i) {
+    int base = sc.instances[i].overlay_of;
+    if (base < 0 || !instances[i].mesh) continue;
+    instances[i].overlay = true;
+    std::string who = "instance " + std::to_string(i) + " (overlay of " + std::to_string(base) + ")";
+    if (static_cast<size_t>(base) >= i || !instances[base].mesh || instances[base].overlay) {
+      notes.push_back(who + ": the base is not an earlier, valid instance; skipped");
+      instances[i].mesh = nullptr;
+    } else if (instances[base].mesh->indices != instances[i].mesh->indices ||
+               instances[base].mesh->positions != instances[i].mesh->positions) {
+      notes.push_back(who + ": its triangles are not the base's; skipped");
+      instances[i].mesh = nullptr;
+    } else {
+      instances[base].overlays.push_back(static_cast<unsigned>(i));
+    }
+  }
+
   // Textures that a placed material uses.
   std::vector<bool> wanted(sc.textures.size(), false);
   for (size_t m = 0; m < materials.size(); ++m) {
@@ -249,6 +269,7 @@ void TraceScene::build(const scene::Scene& sc, const scene::TextureDecoder& deco
       continue;
     }
     inst.info = &meshes[mi];
+    if (inst.overlay) continue;  // shaded through its base, never hit
     inst.bounds = inst.mesh->bounds.empty() ? scene::Bounds{} : inst.mesh->bounds.transformed(inst.to_world);
     if (inst.mesh->bounds.empty()) {
       scene::Bounds b;

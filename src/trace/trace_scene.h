@@ -43,6 +43,10 @@ struct InstanceInfo {
   float winding = 1.0f;  // -1 for a mirroring transform, which turns the front faces over (as GL does)
   float area_scale = 1.0f;  // world area over mesh area (|det|^(2/3))
   scene::Bounds bounds;     // world
+  // Coplanar layers (scene::Instance::overlay_of): an overlay is not in the
+  // BVH; its base lists it, and a camera hit on the base composites it.
+  bool overlay = false;
+  std::vector<unsigned> overlays;
 };
 
 enum class RayKind : uint8_t { Primary, Shadow, Bounce };

@@ -55,6 +55,52 @@ TEST(TracerScene, TextureReadsUprightAtOneTexelPerPixel) {
   EXPECT_EQ(px(r2, 63, 0).r, 255);
 }
 
+// A coplanar overlay (terrain layers) is composited at the base's hits with
+// its vertex alpha, though Embree never sees it; overlays that do not share
+// the base's triangles are refused with a warning.
+TEST(TracerScene, OverlaysBlendOverTheirBaseWithVertexAlpha) {
+  scene::Scene s;
+  scene::Mesh base = quad({-50, -50, 0}, {100, 0, 0}, {0, 100, 0});
+  scene::Mesh over = base;
+  // Alpha 0 on the left edge, 1 on the right.
+  over.colors = {{1, 1, 1, 0}, {1, 1, 1, 1}, {1, 1, 1, 1}, {1, 1, 1, 0}};
+  scene::Material red, green;
+  red.lighting = green.lighting = false;
+  red.emissive = {1, 0, 0};
+  green.emissive = {0, 1, 0};
+  green.vertex_colors = scene::VertexColorMode::AmbientDiffuse;
+  green.alpha_mode = scene::AlphaMode::Blend;
+  green.depth_write = false;
+  green.sort = false;
+  place(s, add_mesh(s, base), add_material(s, red));
+  place(s, add_mesh(s, over), add_material(s, green));
+  s.instances[1].overlay_of = 0;
+  s.camera.position = {0, 0, 100};
+  s.camera.target = {0, 0, 0};
+  s.camera.up = {0, 1, 0};
+  s.camera.orthographic = true;
+  s.camera.ortho_height = 100;
+  Tracer t(s, {});
+  EXPECT_EQ(t.triangle_count(), 2u) << "the overlay is not in the BVH";
+  TraceOptions o = small(100, 100);
+  o.shadows = Shadows::None;
+  o.spp = 1;
+  TraceResult r = t.render(s.camera, o);
+  glm::ivec3 left = px(r, 2, 50), mid = px(r, 50, 50), right = px(r, 97, 50);
+  EXPECT_GT(left.r, 240);
+  EXPECT_LT(left.g, 15);
+  EXPECT_NEAR(mid.r, 128, 4);
+  EXPECT_NEAR(mid.g, 128, 4);
+  EXPECT_GT(right.g, 240);
+  EXPECT_TRUE(t.warnings().empty());
+
+  scene::Mesh other = quad({-50, -50, 0}, {50, 0, 0}, {0, 100, 0});
+  s.instances[1].mesh = add_mesh(s, other);
+  Tracer t2(s, {});
+  ASSERT_FALSE(t2.warnings().empty());
+  EXPECT_NE(t2.warnings()[0].find("not the base's"), std::string::npos) << t2.warnings()[0];
+}
+
 TEST(TracerScene, BackFacesAreCulledUnlessTwoSided) {
   scene::Scene s;
   int up = add_mesh(s, quad({-50, -50, 0}, {100, 0, 0}, {0, 100, 0}));
