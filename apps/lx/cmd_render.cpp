@@ -164,7 +164,11 @@ void run_render(RenderArgs& a, Context& ctx) {
   if (c.renderer == "raster") {
     raster::Image img = rasterize(s, cam, ro, ctx, report);
     write_png(c.out, img.width, img.height, img.pixels);
-    summary = fmt::format("{:.1f} ms a frame", report["raster"]["frame_ms"].get<double>());
+    // A one-off frame: its time is mostly the shader programs it compiled.
+    summary = fmt::format("frame {:.0f} ms with {} shader programs compiled, {} draws, {} on {}",
+                          report["raster"]["frame_ms"].get<double>(), report["raster"]["programs_built"].get<size_t>(),
+                          report["raster"]["draw_calls"].get<size_t>(), report["raster"]["platform"].get<std::string>(),
+                          report["raster"]["gl_renderer"].get<std::string>());
   } else if (c.renderer == "trace") {
     trace::TraceResult r = trace_scene(s, cam, to, c.out, ctx, report);
     write_png(c.out, uint32_t(r.color.width), uint32_t(r.color.height), r.rgba8);
