@@ -38,7 +38,7 @@ if "$lx" render --help >/dev/null 2>&1; then
   r=(render "${cfg[@]}" --cell "Lx Sample Hall" --width 960 --height 540 --quiet)
   "$lx" "${r[@]}" --out "$out/hall.png"
   "$lx" "${r[@]}" --glow --out "$out/hall_glow.png"
-  "$lx" "${r[@]}" --debug-lights --out "$out/hall_debug_lights.png"
+  "$lx" "${r[@]}" --debug-lights --debug-radius 24 --out "$out/hall_debug_lights.png"
   "$lx" "${r[@]}" --light-mode per-object --max-lights 8 --out "$out/hall_8_lights.png"
   "$lx" "${r[@]}" --renderer trace --shadows soft --spp 4 --light-samples 16 --out "$out/hall_traced.png"
   "$lx" "${r[@]}" --renderer compare --spp 2 --light-samples 8 --out "$out/compare.png"

@@ -30,6 +30,8 @@ void add_render_options(CLI::App* cmd, RenderChoices& c) {
   auto* r = "Rasterizer";
   cmd->add_option("--msaa", c.msaa, "Samples per pixel (clamped to the driver's limit)")->check(CLI::Range(1, 64))->group(r);
   cmd->add_flag("--debug-lights", c.debug_lights, "Draw every light as a ball in its colour")->group(r);
+  cmd->add_option("--debug-radius", c.debug_radius, "Radius of the --debug-lights balls, world units")
+      ->check(CLI::Range(0.1f, 10000.0f))->group(r);
   cmd->add_flag("--glow", c.glow, "A soft halo around each light")->group(r);
   cmd->add_option("--anisotropy", c.anisotropy, "Anisotropic filtering, 1 (off) to the driver's limit")
       ->check(CLI::Range(1.0f, 16.0f))->group(r);
@@ -108,6 +110,7 @@ raster::RasterOptions raster_options(const RenderChoices& c) {
   o.max_lights = c.max_lights;
   o.fog = !c.no_fog;
   o.debug_lights = c.debug_lights;
+  o.debug_radius = c.debug_radius;
   o.glow = c.glow;
   o.anisotropy = c.anisotropy;
   return o;

@@ -32,6 +32,7 @@ struct RenderChoices {
   // Rasterizer.
   int msaa = 1;
   bool debug_lights = false;
+  float debug_radius = 12.0f;  // world units
   bool glow = false;
   float anisotropy = 8.0f;
   // Ray tracer.

@@ -40,6 +40,7 @@ TEST(WorldCli, EverySampleCellBuildsWithEveryModelAndTexture) {
     nlohmann::json j = r.json();
     EXPECT_TRUE(j["missing"].empty()) << id << ": " << j["missing"].dump();
     EXPECT_EQ(j["lights"], c.lights_after_patch) << id;
+    EXPECT_EQ(j["references"].get<size_t>() + j["skipped"].get<size_t>(), c.refs_after_patch) << id;
     EXPECT_GT(j["instances"].get<size_t>(), 0u) << id;
     EXPECT_GT(j["triangles"].get<size_t>(), 0u) << id;
     EXPECT_TRUE(r.err.empty()) << id << ": " << r.err;

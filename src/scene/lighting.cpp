@@ -38,22 +38,6 @@ SurfaceColors surface_colors(const Material& m, const glm::vec4* vc) {
   return c;
 }
 
-glm::vec3 base_lighting(const Environment& env, const SurfaceColors& c, const glm::vec3& n) {
-  glm::vec3 sun_dir = glm::normalize(env.sun_direction);
-  return c.emissive + c.ambient * env.ambient + c.diffuse * env.sun_color * std::max(glm::dot(n, sun_dir), 0.0f);
-}
-
-glm::vec3 light_term(const PointLight& l, Attenuation mode, const SurfaceColors& c, const glm::vec3& light_pos,
-                     const glm::vec3& p, const glm::vec3& n) {
-  glm::vec3 to = light_pos - p;
-  float d = glm::length(to);
-  float att = attenuation(mode, l.radius, d);
-  if (att <= 0.0f) return glm::vec3(0.0f);
-  float ndotl = d > 0.0f ? std::max(glm::dot(n, to / d), 0.0f) : 1.0f;
-  float sign = l.flags.negative ? -1.0f : 1.0f;
-  return sign * att * ndotl * l.color * c.diffuse;
-}
-
 glm::vec3 direct_lighting(const Scene& scene, Attenuation mode, const SurfaceColors& c, const glm::vec3& p,
                           const glm::vec3& n, std::span<const int> lights) {
   glm::vec3 lit = base_lighting(scene.environment, c, n);

@@ -102,10 +102,23 @@ SurfaceColors surface_colors(const Material& m, const glm::vec4* vertex_color);
 glm::vec3 direct_lighting(const Scene& scene, Attenuation mode, const SurfaceColors& c, const glm::vec3& p,
                           const glm::vec3& n, std::span<const int> lights);
 // One light's unclamped contribution s_i * att_i * C_i * max(N.L, 0), times D.
-glm::vec3 light_term(const PointLight& l, Attenuation mode, const SurfaceColors& c, const glm::vec3& light_pos,
-                     const glm::vec3& p, const glm::vec3& n);
+// Inline: the ray tracer calls it once per light sample, and the call was
+// its largest single cost on primary rays.
+inline glm::vec3 light_term(const PointLight& l, Attenuation mode, const SurfaceColors& c, const glm::vec3& light_pos,
+                            const glm::vec3& p, const glm::vec3& n) {
+  glm::vec3 to = light_pos - p;
+  float d = glm::length(to);
+  float att = attenuation(mode, l.radius, d);
+  if (att <= 0.0f) return glm::vec3(0.0f);
+  float ndotl = d > 0.0f ? std::max(glm::dot(n, to / d), 0.0f) : 1.0f;
+  float sign = l.flags.negative ? -1.0f : 1.0f;
+  return sign * att * ndotl * l.color * c.diffuse;
+}
 // The part of lit that needs no light list: E + A*ambient + D*sun*max(N.Ls,0).
-glm::vec3 base_lighting(const Environment& env, const SurfaceColors& c, const glm::vec3& n);
+inline glm::vec3 base_lighting(const Environment& env, const SurfaceColors& c, const glm::vec3& n) {
+  glm::vec3 sun_dir = glm::normalize(env.sun_direction);
+  return c.emissive + c.ambient * env.ambient + c.diffuse * env.sun_color * std::max(glm::dot(n, sun_dir), 0.0f);
+}
 
 // Light choice for the game's slot limit.
 enum class LightMode {
