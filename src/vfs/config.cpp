@@ -132,8 +132,9 @@ Config read_openmw_cfg(const fs::path& file) {
   return parse_openmw_cfg(read_text(file), file.parent_path(), file.filename().string());
 }
 
-Config read_morrowind_ini(const fs::path& file) {
-  const std::string text = read_text(file);
+Config read_morrowind_ini(const fs::path& file) { return parse_morrowind_ini(read_text(file), file); }
+
+Config parse_morrowind_ini(std::string_view text, const fs::path& file) {
   const std::string name = file.filename().string();
   Config cfg;
   std::vector<std::pair<long, std::string>> games, archives;

@@ -44,6 +44,9 @@ Config parse_openmw_cfg(std::string_view text, const std::filesystem::path& dir,
 // Morrowind.bsa comes first, as the game loads it without a listing, when it
 // exists and the ini does not list it.
 Config read_morrowind_ini(const std::filesystem::path& file);
+// The same for text already read; `file` is where the ini would be (its
+// folder is searched for "Data Files", its name is used in warnings).
+Config parse_morrowind_ini(std::string_view text, const std::filesystem::path& file);
 
 // The value of a path setting as OpenMW reads it. `trailing` receives what
 // followed the closing quote (OpenMW ignores it with a warning).

@@ -90,6 +90,19 @@ std::vector<uint8_t> expand_bmp_rle(Bytes bytes, const BmpLayout& l) {
   if (l.top_down)
     throw FormatError("RLE bitmap with a negative (top-down) height: RLE bitmaps are stored bottom-up", 22);
   check_dimensions(l.width, l.height, "BMP");
+  // End-of-bitmap, end-of-line and delta codes skip texels for free, so a
+  // few bytes can stand for a picture of any size: fuzzing found a 1 KB file
+  // claiming 16384x16384 that took over 2 GiB (the index buffer, the 8-bit
+  // copy, stb's RGBA). Above kRleFreeTexels, ask for one byte of RLE data per
+  // kRleTexelsPerByte texels, before anything is allocated: a run covers at
+  // most 255 texels in 2 bytes, so a picture drawn with runs always has that.
+  const uint64_t area = uint64_t{l.width} * l.height;
+  const uint64_t rle_bytes = bytes.size() > l.data_offset ? bytes.size() - l.data_offset : 0;
+  if (area > kRleFreeTexels && area > rle_bytes * kRleTexelsPerByte)
+    throw RefusedError(fmt::format("RLE bitmap of {}x{} has only {} bytes of RLE data; above {} texels at least one "
+                                   "byte per {} texels is required",
+                                   l.width, l.height, rle_bytes, kRleFreeTexels, kRleTexelsPerByte),
+                       l.data_offset);
   std::vector<uint8_t> idx = RleExpander(bytes, l).run();
 
   // The same picture as an uncompressed 8-bit BMP with a 40-byte header.

@@ -16,8 +16,14 @@ namespace lx::image {
 // not allow one), a bit count that does not match the compression, a run or
 // delta that leaves the image, a palette index past the palette, or data
 // that ends before the end-of-bitmap code; RefusedError above
-// kMaxDimension. Texels the runs skip (delta and end-of-line codes) are
-// palette index 0.
+// kMaxDimension or the expansion bound below. Texels the runs skip (delta
+// and end-of-line codes) are palette index 0.
 std::vector<uint8_t> expand_bmp_rle(Bytes bytes, const BmpLayout& layout);
+
+// Expansion bounds: a bitmap of more than kRleFreeTexels texels (4096x4096)
+// is refused (RefusedError) unless it has at least one byte of RLE data per
+// kRleTexelsPerByte texels; runs alone give 127.5 texels per byte at most.
+inline constexpr uint64_t kRleFreeTexels = uint64_t{1} << 24;
+inline constexpr uint64_t kRleTexelsPerByte = 128;
 
 }  // namespace lx::image

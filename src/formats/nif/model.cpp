@@ -163,6 +163,11 @@ class Walker {
       shape(static_cast<const NiGeometry&>(o), index, world, props, bb);
   }
 
+  [[noreturn]] void too_big(const std::string& limit, int32_t index) const {
+    throw FormatError(fmt::format("model would draw more than {} (at {}; shared subtrees repeat a shape once per path)",
+                                  limit, f_.describe(static_cast<size_t>(index))));
+  }
+
   bool skipped(const std::string& name) const {
     return istarts_with(name, "shadow") || istarts_with(name, "tri shadow") ||
            (markers_ && istarts_with(name, "tri editormarker"));
@@ -171,6 +176,15 @@ class Walker {
   void shape(const NiGeometry& g, int32_t index, const Transform& world, const Inherited& props, Billboard bb) {
     if (skipped(g.name)) return;
     const auto* data = dynamic_cast<const NiTriBasedGeomData*>(f_.block(g.data.index));
+    // Checked before anything is copied: shared subtrees repeat a shape
+    // once per path, so the output is not bounded by the file's size.
+    if (m_.shapes.size() >= kMaxModelShapes) too_big(fmt::format("{} shapes", kMaxModelShapes), index);
+    if (data) {
+      size_t n = data->vertices.size() * sizeof(Vec3) + data->normals.size() * sizeof(Vec3) +
+                 data->colors.size() * sizeof(Color4);
+      for (const auto& set : data->uv_sets) n += set.size() * sizeof(TexCoord);
+      if ((bytes_ += n) > kMaxModelBytes) too_big(fmt::format("{} MiB of vertex data", kMaxModelBytes >> 20), index);
+    }
     Shape s;
     s.name = g.name;
     s.type = std::string(g.type());
@@ -195,6 +209,8 @@ class Walker {
         strip_tris = st->triangulate();
         tris = &strip_tris;
       }
+      if (tris && (bytes_ += tris->size() * 3 * sizeof(uint32_t)) > kMaxModelBytes)
+        too_big(fmt::format("{} MiB of vertex data", kMaxModelBytes >> 20), index);
       if (tris) {
         s.indices.reserve(tris->size() * 3);
         size_t nv = s.positions.size();
@@ -218,6 +234,7 @@ class Walker {
   Model& m_;
   bool markers_ = false;
   size_t visits_ = 0;
+  size_t bytes_ = 0;  // of arrays copied into m_ so far
 };
 
 }  // namespace

@@ -15,6 +15,7 @@
 // Particles, lines and lights are not part of this view.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -137,8 +138,18 @@ struct Model {
   size_t triangle_count() const;
 };
 
+// What one model view may hold. Nodes may share children, so a file of a
+// few kilobytes can reach one shape through millions of paths, and each path
+// is a copy of the shape's arrays (found by fuzzing: a 14 KB file asked for
+// gigabytes). Real Morrowind models have at most a few hundred shapes and
+// some tens of thousands of vertices (a megabyte or two of arrays).
+inline constexpr size_t kMaxModelShapes = 1 << 16;
+// Positions, normals, colours, UVs and indices, summed over the shapes.
+inline constexpr size_t kMaxModelBytes = size_t{256} << 20;
+
 // Throws FormatError when the tree is deeper than File::kMaxNodeDepth (a
-// File read from bytes has been checked for that already).
+// File read from bytes has been checked for that already), or when the view
+// would hold more than the limits above.
 Model build_model(const File& file);
 
 }  // namespace lx::nif
