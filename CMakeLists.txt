@@ -11,10 +11,30 @@ endif()
 
 option(LX_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(LX_BENCH "Build the benchmarks" ON)
+option(LX_TSAN "Build with -fsanitize=thread (make test-tsan)" OFF)
+# libFuzzer targets in fuzz/ (clang only: CC=clang CXX=clang++, or the `fuzz`
+# preset). Everything is built with ASan and UBSan and the fuzzer's coverage
+# instrumentation; the tests, the renderers and the CLI are left out.
+option(LX_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(LX_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(LX_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+if(LX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LX_FUZZ needs clang (libFuzzer): configure with CC=clang CXX=clang++ or --preset fuzz")
+  endif()
+  # fuzzer-no-link: coverage instrumentation everywhere; only the fuzz
+  # targets link libFuzzer itself (fuzz/CMakeLists.txt). A UBSan report
+  # aborts, so the fuzzer keeps it as a crash.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -45,10 +65,16 @@ add_subdirectory(src/vfs)
 add_subdirectory(src/scene)
 add_subdirectory(src/sample)
 add_subdirectory(src/tes3)
-add_subdirectory(src/raster)
-add_subdirectory(src/trace)
-add_subdirectory(apps/lx)
-if(LX_BENCH)
+if(LX_FUZZ)
+  # The parsers' consumers only; the GPU and ray-tracing layers and the CLI
+  # parse nothing the fuzzers reach.
+  add_subdirectory(fuzz)
+else()
+  add_subdirectory(src/raster)
+  add_subdirectory(src/trace)
+  add_subdirectory(apps/lx)
+endif()
+if(LX_BENCH AND NOT LX_FUZZ)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()

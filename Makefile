@@ -4,7 +4,10 @@ JOBS ?= $(shell nproc)
 LX   := build/release/apps/lx/lx
 OUT  ?= out
 
-.PHONY: all deps configure build demo test test-asan bench clean
+T    ?= all
+S    ?= 300
+
+.PHONY: all deps configure build demo test test-asan test-tsan bench fuzz fuzz-smoke clean
 
 all: build
 
@@ -30,9 +33,26 @@ test-asan: deps
 	cmake --build --preset asan -j $(JOBS)
 	ctest --preset asan -j $(JOBS)
 
+# The tests that read from many threads at once (VFS and archives, the model
+# cache, texture decoding) under ThreadSanitizer. setarch -R: gcc 12's TSan
+# cannot map its shadow memory under the wide address randomisation of
+# recent kernels.
+test-tsan: deps
+	cmake --preset tsan
+	cmake --build --preset tsan -j $(JOBS)
+	setarch $$(uname -m) -R ctest --preset tsan -j $(JOBS)
+
 bench: build
 	cmake --build --preset release -j $(JOBS) --target lx_bench
 	build/release/bench/lx_bench --benchmark_counters_tabular=true $(BENCH_ARGS)
+
+# libFuzzer targets (clang; docs/RELIABILITY.md). fuzz-smoke: every target for
+# 30 s; fuzz: one target (T=nif) or all of them for S seconds each.
+fuzz-smoke: deps
+	@JOBS=$(JOBS) bash scripts/fuzz.sh smoke 30
+
+fuzz: deps
+	@JOBS=$(JOBS) bash scripts/fuzz.sh run $(T) $(S)
 
 clean:
 	rm -rf build $(OUT)

@@ -16,7 +16,7 @@ function(lx_layer name dir)
     target_include_directories(${name} INTERFACE ${PROJECT_SOURCE_DIR}/src)
     target_link_libraries(${name} INTERFACE ${L_DEPS})
   endif()
-  if(tests)
+  if(tests AND NOT LX_FUZZ)  # a fuzzing build makes the fuzz targets only
     add_executable(${name}_tests ${tests})
     target_link_libraries(${name}_tests PRIVATE ${name} ${L_TEST_DEPS} nlohmann_json::nlohmann_json GTest::gtest GTest::gmock GTest::gtest_main)
     target_compile_definitions(${name}_tests PRIVATE LX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
