@@ -133,10 +133,7 @@ void run_render(RenderArgs& a, Context& ctx) {
   tes3::ModelLibrary library(*lw.vfs);
   tes3::BuildReport build;
   scene::Scene s = tes3::build_cell(*lw.world, *lw.vfs, library, cell_spec(a.cell, lw), a.cell.build, build);
-  for (const auto& m : build.missing_models)
-    ctx.warn(fmt::format("{}: model {} missing for {} reference{}", m.cell, m.path, m.references,
-                         m.references == 1 ? "" : "s"));
-  for (const auto& [t, n] : build.missing_textures) ctx.warn(fmt::format("{}: texture {} missing", build.cell, t));
+  report_missing(build, ctx);
 
   if (c.no_fog) s.environment.fog = false;  // the tracer has no switch of its own: the scene is the one truth
   scene::Camera cam = choose_camera(s, c);

@@ -19,4 +19,8 @@ void add_cell_options(CLI::App* cmd, CellOptions& o, bool optional_cell);
 // The cell to build; with the sample data and no --cell, its hall.
 tes3::CellSpec cell_spec(const CellOptions& o, const LoadedWorld& lw);
 
+// Warnings for what a build could not find (models, textures) and its own
+// warnings; lx scene and lx render print them alike (cmd_scene.cpp).
+void report_missing(const tes3::BuildReport& report, Context& ctx);
+
 }  // namespace lx::cli
