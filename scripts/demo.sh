@@ -41,7 +41,7 @@ if "$lx" render --help >/dev/null 2>&1; then
   "$lx" "${r[@]}" --debug-lights --debug-radius 24 --out "$out/hall_debug_lights.png"
   "$lx" "${r[@]}" --light-mode per-object --max-lights 8 --out "$out/hall_8_lights.png"
   "$lx" "${r[@]}" --renderer trace --shadows soft --spp 4 --light-samples 16 --out "$out/hall_traced.png"
-  "$lx" "${r[@]}" --renderer compare --spp 2 --light-samples 8 --out "$out/compare.png"
+  "$lx" "${r[@]}" --renderer compare --spp 2 --light-samples 8 --compare-tolerance 32 --out "$out/compare.png"
   "$lx" render "${cfg[@]}" --cell 0,0 --radius 1 --width 960 --height 540 --quiet --out "$out/exterior.png"
   step "renders"
   ls -1 "$out"/*.png
