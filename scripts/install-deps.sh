@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages lxengine needs, only when one is missing.
 # Idempotent: a machine that has everything runs no apt-get at all.
+#   scripts/install-deps.sh             the build's and the tests' packages
+#   scripts/install-deps.sh PKG...      these instead (install-fuzz-deps.sh)
 set -euo pipefail
 
 packages=(
@@ -11,6 +13,7 @@ packages=(
   libepoxy-dev libglfw3-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   libembree-dev libtbb-dev libopenexr-dev libassimp-dev
 )
+[ $# -gt 0 ] && packages=("$@")
 
 missing=()
 for p in "${packages[@]}"; do
