@@ -16,6 +16,7 @@
 #include "scene/camera.h"
 #include "tes3/cell_builder.h"
 #include "tes3/textures.h"
+#include "trace/embree_baseline.h"
 #include "trace/trace.h"
 #include "vfs/vfs.h"
 
@@ -80,10 +81,30 @@ void BM_SampleHallTrace(benchmark::State& state) {
   state.counters["rays/s"] = benchmark::Counter(double(rays), benchmark::Counter::kIsRate);
 }
 
+// The tracer against bare Embree on the same rays (trace/embree_baseline.h),
+// 256x144 as on the generated scenes. Args: shadows (0 none, 1 soft with 8
+// samples per light), threads (1, and 0 = all).
+void BM_SampleHallTraceVsEmbree(benchmark::State& state) {
+  const Hall& h = hall();
+  static trace::Tracer t(h.scene, tes3::texture_decoder());
+  trace::TraceOptions o;
+  o.width = 256;
+  o.height = 144;
+  o.spp = 1;
+  o.light_samples = 8;
+  o.shadows = state.range(0) ? trace::Shadows::Soft : trace::Shadows::None;
+  o.threads = static_cast<int>(state.range(1));
+  static const trace::baseline::RaySet primary = trace::baseline::make_rays(t, h.scene, h.camera, o.width, o.height, 0);
+  static const trace::baseline::RaySet shadow =
+      trace::baseline::make_rays(t, h.scene, h.camera, o.width, o.height, o.light_samples);
+  trace::baseline::compare(state, t, h.camera, o, state.range(0) ? shadow : primary);
+}
+
 #define LX_FRAME Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()
 BENCHMARK(BM_SampleHallRasterAll)->LX_FRAME;
 BENCHMARK(BM_SampleHallRasterPerObject8)->LX_FRAME;
 BENCHMARK(BM_SampleHallRasterAllAniso8)->LX_FRAME;
 BENCHMARK(BM_SampleHallTrace)->Arg(0)->Arg(1)->LX_FRAME;
+BENCHMARK(BM_SampleHallTraceVsEmbree)->ArgsProduct({{0, 1}, {1, 0}})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

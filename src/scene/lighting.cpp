@@ -22,21 +22,6 @@ std::string_view light_mode_name(LightMode mode) {
   return "all";
 }
 
-SurfaceColors surface_colors(const Material& m, const glm::vec4* vc) {
-  SurfaceColors c{m.ambient, m.diffuse, m.emissive, m.alpha};
-  if (vc) {
-    switch (m.vertex_colors) {
-      case VertexColorMode::Ignore: break;
-      case VertexColorMode::Emissive: c.emissive = glm::vec3(*vc); break;
-      case VertexColorMode::AmbientDiffuse:
-        c.ambient = c.diffuse = glm::vec3(*vc);
-        c.alpha *= vc->a;
-        break;
-    }
-  }
-  if (!m.lighting) c.ambient = c.diffuse = glm::vec3(0.0f);
-  return c;
-}
 
 glm::vec3 direct_lighting(const Scene& scene, Attenuation mode, const SurfaceColors& c, const glm::vec3& p,
                           const glm::vec3& n, std::span<const int> lights) {

@@ -86,14 +86,37 @@ inline float fog_factor(const Environment& env, float distance) {
   return std::clamp((env.fog_end - distance) / (env.fog_end - env.fog_start), 0.0f, 1.0f);
 }
 
-inline uint8_t to_byte(float c) { return static_cast<uint8_t>(std::lround(std::clamp(c, 0.0f, 1.0f) * 255.0f)); }
+// Rounds half up; NaN gives 0. Inline arithmetic rather than std::lround,
+// which is a libm call: the ray tracer converts every pixel with it.
+inline uint8_t to_byte(float c) {
+  float x = c * 255.0f + 0.5f;
+  if (!(x >= 1.0f)) return 0;
+  if (x >= 255.0f) return 255;
+  return static_cast<uint8_t>(x);
+}
 
 // The material colours a surface point uses once vertex colours are applied.
 struct SurfaceColors {
   glm::vec3 ambient, diffuse, emissive;
   float alpha;
 };
-SurfaceColors surface_colors(const Material& m, const glm::vec4* vertex_color);
+// Inline: the ray tracer calls it at every hit, and a returned struct
+// copied across a call boundary stalls on store forwarding.
+inline SurfaceColors surface_colors(const Material& m, const glm::vec4* vc) {
+  SurfaceColors c{m.ambient, m.diffuse, m.emissive, m.alpha};
+  if (vc) {
+    switch (m.vertex_colors) {
+      case VertexColorMode::Ignore: break;
+      case VertexColorMode::Emissive: c.emissive = glm::vec3(*vc); break;
+      case VertexColorMode::AmbientDiffuse:
+        c.ambient = c.diffuse = glm::vec3(*vc);
+        c.alpha *= vc->a;
+        break;
+    }
+  }
+  if (!m.lighting) c.ambient = c.diffuse = glm::vec3(0.0f);
+  return c;
+}
 
 // Direct light at a point: clamp(lit, 0, 1) of the formula above, without
 // visibility (the ray tracer multiplies each light's term by its own).
@@ -110,14 +133,22 @@ inline glm::vec3 light_term(const PointLight& l, Attenuation mode, const Surface
   float d = glm::length(to);
   float att = attenuation(mode, l.radius, d);
   if (att <= 0.0f) return glm::vec3(0.0f);
-  float ndotl = d > 0.0f ? std::max(glm::dot(n, to / d), 0.0f) : 1.0f;
+  // dot(n, to) / d rather than dot(n, to / d): one division, not three (the
+  // shader multiplies by inversesqrt likewise). trace/light_sum.h evaluates
+  // this same sequence of operations four lights at a time.
+  float ndotl = d > 0.0f ? std::max(glm::dot(n, to) / d, 0.0f) : 1.0f;
   float sign = l.flags.negative ? -1.0f : 1.0f;
   return sign * att * ndotl * l.color * c.diffuse;
 }
 // The part of lit that needs no light list: E + A*ambient + D*sun*max(N.Ls,0).
-inline glm::vec3 base_lighting(const Environment& env, const SurfaceColors& c, const glm::vec3& n) {
-  glm::vec3 sun_dir = glm::normalize(env.sun_direction);
+// `sun_dir` is normalize(env.sun_direction), which a caller shading many
+// points computes once.
+inline glm::vec3 base_lighting(const Environment& env, const SurfaceColors& c, const glm::vec3& n,
+                               const glm::vec3& sun_dir) {
   return c.emissive + c.ambient * env.ambient + c.diffuse * env.sun_color * std::max(glm::dot(n, sun_dir), 0.0f);
+}
+inline glm::vec3 base_lighting(const Environment& env, const SurfaceColors& c, const glm::vec3& n) {
+  return base_lighting(env, c, n, glm::normalize(env.sun_direction));
 }
 
 // Light choice for the game's slot limit.

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 namespace lx::scene {
 
 TEST(Attenuation, VanillaIsRadiusOverThreeDistance) {
@@ -90,6 +92,20 @@ TEST(LightSelection, PerObjectKeepsTouchingLightsRankedByRadiusOverDistanceSquar
   EXPECT_EQ(near, (std::vector<int>{1, 2}));
   s.lights[0].flags.off_by_default = true;
   EXPECT_EQ(select_lights(s, LightMode::All, Attenuation::OpenMW, b, {}, 8).size(), 4u);
+}
+
+TEST(ToByte, RoundsToTheNearestLevelAndClamps) {
+  for (int k = 0; k <= 255; ++k) {
+    EXPECT_EQ(to_byte(k / 255.0f), k);
+    EXPECT_EQ(to_byte((k - 0.45f) / 255.0f), k) << k;
+    EXPECT_EQ(to_byte((k + 0.45f) / 255.0f), k) << k;
+  }
+  EXPECT_EQ(to_byte(127.5f / 255.0f), 128);  // halves round up
+  EXPECT_EQ(to_byte(-0.2f), 0);
+  EXPECT_EQ(to_byte(1.7f), 255);
+  EXPECT_EQ(to_byte(std::numeric_limits<float>::infinity()), 255);
+  EXPECT_EQ(to_byte(-std::numeric_limits<float>::infinity()), 0);
+  EXPECT_EQ(to_byte(std::numeric_limits<float>::quiet_NaN()), 0);
 }
 
 }  // namespace lx::scene

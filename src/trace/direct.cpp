@@ -103,12 +103,8 @@ glm::vec3 direct_lit(const RenderContext& ctx, const DirectQuery& q, RayCounters
   if (ctx.opt.shadows == Shadows::None) {
     // Summed in list order (ascending index for LightMode::All), as
     // scene::direct_lighting sums, so that the image matches it exactly.
-    glm::vec3 lit = scene::base_lighting(env, q.colors, sp.normal);
-    for (int i : lights) {
-      const scene::PointLight& l = ctx.scene.source.lights[i];
-      lit += scene::light_term(l, ctx.opt.attenuation, q.colors, l.position, sp.position, sp.normal);
-    }
-    return lit;
+    glm::vec3 lit = scene::base_lighting(env, q.colors, sp.normal, ctx.sun_direction);
+    return ctx.lights.table.sum(lit, lights, sp.position, sp.normal, q.colors.diffuse);
   }
 
   // Slots live here until the batch is flushed; reserved up front so that
@@ -123,7 +119,7 @@ glm::vec3 direct_lit(const RenderContext& ctx, const DirectQuery& q, RayCounters
   if (ctx.opt.sun_shadows && !is_zero(env.sun_color)) {
     scene::Environment no_sun = env;
     no_sun.sun_color = glm::vec3(0.0f);
-    lit = scene::base_lighting(no_sun, q.colors, sp.normal);
+    lit = scene::base_lighting(no_sun, q.colors, sp.normal, ctx.sun_direction);
     glm::vec3 ls = glm::normalize(env.sun_direction);
     glm::vec3 sun = q.colors.diffuse * env.sun_color * std::max(glm::dot(sp.normal, ls), 0.0f);
     if (!is_zero(sun)) {
@@ -133,7 +129,7 @@ glm::vec3 direct_lit(const RenderContext& ctx, const DirectQuery& q, RayCounters
       batch.add(offset_origin(sp, ls), ls, std::numeric_limits<float>::infinity(), &s.acc, glm::vec3(1.0f, 0.0f, 0.0f));
     }
   } else {
-    lit = scene::base_lighting(env, q.colors, sp.normal);
+    lit = scene::base_lighting(env, q.colors, sp.normal, ctx.sun_direction);
   }
   for (int i : lights)
     queue_light(ctx, q, i, offset_origin(sp, ctx.scene.source.lights[i].position - sp.position), batch, slots);

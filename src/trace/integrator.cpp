@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "trace/direct.h"
+#include "trace/light_sum.h"
 #include "trace/sphere_light.h"
 #include "trace/surface.h"
 
@@ -61,6 +62,15 @@ glm::vec3 bounce_light(const RenderContext& ctx, const SurfacePoint& x0, const s
   return total;
 }
 
+// The colour of a surface from its lit value, fog applied.
+glm::vec3 lit_colour(const RenderContext& ctx, const SurfacePoint& sp, const SurfaceLook& look, const glm::vec3& lit) {
+  glm::vec3 colour = glm::vec3(look.color) * glm::clamp(lit, 0.0f, 1.0f) + look.glow;
+  const scene::Environment& env = ctx.scene.source.environment;
+  if (!env.fog || env.fog_end <= env.fog_start) return colour;  // fog_factor 1: no distance needed
+  float f = scene::fog_factor(env, glm::distance(sp.position, ctx.camera_position));
+  return glm::mix(env.fog_color, colour, f);
+}
+
 // The shaded colour of one surface met by the camera ray, fog applied.
 glm::vec3 shade(const RenderContext& ctx, const SurfacePoint& sp, const SurfaceLook& look, const PixelSampler& sampler,
                 uint32_t sample, RayCounters& rays) {
@@ -68,10 +78,31 @@ glm::vec3 shade(const RenderContext& ctx, const SurfacePoint& sp, const SurfaceL
   glm::vec3 lit = direct_lit(ctx, q, rays);
   if (ctx.opt.bounces > 0 && any_positive(look.colors.diffuse))
     lit += bounce_light(ctx, sp, look.colors, sampler, sample, rays);
-  glm::vec3 colour = glm::vec3(look.color) * glm::clamp(lit, 0.0f, 1.0f) + look.glow;
+  return lit_colour(ctx, sp, look, lit);
+}
+
+// Unshadowed, unbounced light at the lanes `lanes` names, which share one
+// light list: four at a time through LightTable::sum4. The same value for
+// each as direct_lit gives.
+void unshadowed_lit(const RenderContext& ctx, const SurfacePoint* sp, const SurfaceLook* look, const int* lanes,
+                    int n, std::span<const int> list, glm::vec3* lit) {
   const scene::Environment& env = ctx.scene.source.environment;
-  float f = scene::fog_factor(env, glm::distance(sp.position, ctx.camera_position));
-  return glm::mix(env.fog_color, colour, f);
+  for (int b = 0; b < n; b += 4) {
+    float acc[3][4];
+    LightTable::Points4 q;
+    for (int j = 0; j < 4; ++j) {
+      int k = lanes[std::min(b + j, n - 1)];  // a short group repeats its last lane
+      glm::vec3 base = scene::base_lighting(env, look[k].colors, sp[k].normal, ctx.sun_direction);
+      for (int c = 0; c < 3; ++c) {
+        acc[c][j] = base[c];
+        q.p[c][j] = sp[k].position[c];
+        q.n[c][j] = sp[k].normal[c];
+        q.diffuse[c][j] = look[k].colors.diffuse[c];
+      }
+    }
+    ctx.lights.table.sum4(acc, list, q);
+    for (int j = 0; j < 4 && b + j < n; ++j) lit[lanes[b + j]] = {acc[0][j], acc[1][j], acc[2][j]};
+  }
 }
 
 }  // namespace
@@ -154,6 +185,66 @@ glm::vec3 resolve_camera_sample(const RenderContext& ctx, const Tracer::Ray& ray
                      0.0f, 1.0f);
   }
   return dst;
+}
+
+void resolve_camera_packet(const RenderContext& ctx, const Tracer::Ray* rays, const Hit* first, int count,
+                           const PixelSampler* samplers, uint32_t sample, glm::vec3* out, RayCounters& counters) {
+  constexpr int kLanes = 16;
+  // Left unconstructed: surface_point and surface_look write every field of
+  // the lanes they fill, and only those lanes are read. (Constructing 16 of
+  // each zeroed 3 KB per packet.)
+  union Lanes {
+    Lanes() {}
+    SurfacePoint sp[kLanes];
+  } sps;
+  union Looks {
+    Looks() {}
+    SurfaceLook look[kLanes];
+  } looks;
+  SurfacePoint* sp = sps.sp;
+  SurfaceLook* look = looks.look;
+  bool simple[kLanes];
+  const TraceScene& ts = ctx.scene;
+  for (int k = 0; k < count; ++k) {
+    const Hit& h = first[k];
+    simple[k] = k < kLanes && h.hit && ts.instances[h.instance].overlays.empty() &&
+                !material_of(ts, h.instance).blend;
+  }
+  for (int k = 0; k < count; ++k)
+    if (simple[k]) {
+      const Hit& h = first[k];
+      surface_point(sp[k], ts, h.instance, h.prim, h.u, h.v, rays[k].dir, ctx.cone_width + h.t * ctx.cone_spread);
+      // A culled back face lets the ray go on: the general path takes it.
+      if (sp[k].back_face && !sp[k].material->material.two_sided) simple[k] = false;
+    }
+  for (int k = 0; k < count; ++k)
+    if (simple[k]) surface_look(look[k], sp[k]);
+  if (ctx.opt.shadows == Shadows::None && ctx.opt.bounces == 0) {
+    // Lanes with the same light list (one grid cell, or one object's
+    // choice) are lit together.
+    std::span<const int> lists[kLanes];
+    bool done[kLanes] = {};
+    glm::vec3 lit[kLanes];
+    for (int k = 0; k < count; ++k)
+      if (simple[k]) lists[k] = ctx.lights.lights_at(sp[k].position, sp[k].instance, ctx.opt.light_mode);
+    for (int k = 0; k < count; ++k) {
+      if (!simple[k] || done[k]) continue;
+      int lanes[kLanes], n = 0;
+      for (int j = k; j < count; ++j)
+        if (simple[j] && !done[j] && lists[j].data() == lists[k].data() && lists[j].size() == lists[k].size()) {
+          lanes[n++] = j;
+          done[j] = true;
+        }
+      unshadowed_lit(ctx, sp, look, lanes, n, lists[k], lit);
+    }
+    for (int k = 0; k < count; ++k)
+      out[k] += simple[k] ? lit_colour(ctx, sp[k], look[k], lit[k])
+                          : resolve_camera_sample(ctx, rays[k], first[k], samplers[k], sample, counters);
+    return;
+  }
+  for (int k = 0; k < count; ++k)
+    out[k] += simple[k] ? shade(ctx, sp[k], look[k], samplers[k], sample, counters)
+                        : resolve_camera_sample(ctx, rays[k], first[k], samplers[k], sample, counters);
 }
 
 }  // namespace lx::trace

@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "trace/light_grid.h"
+#include "trace/light_sum.h"
 #include "trace/trace.h"
 #include "trace/trace_scene.h"
 
@@ -24,6 +25,7 @@ struct LightSetup {
   LightGrid grid;                     // LightMode::All
   std::vector<std::vector<int>> per_instance;  // the other modes: each instance's chosen lights
   std::vector<int> none;
+  LightTable table;  // for the unshadowed sum (Shadows::None)
 
   std::span<const int> lights_at(const glm::vec3& p, unsigned instance, scene::LightMode mode) const {
     if (mode == scene::LightMode::All) return grid.query(p);
@@ -40,6 +42,7 @@ struct RenderContext {
   float cone_width = 0.0f;   // primary rays' footprint at the camera (orthographic pixel size)
   float cone_spread = 0.0f;  // and its growth per unit distance (perspective pixel angle)
   bool mis = false;          // bounce rays that meet lights are weighted against next-event estimation
+  glm::vec3 sun_direction{0.0f, 0.0f, 1.0f};  // normalize(environment.sun_direction), once per render
 };
 
 struct Hit {

@@ -88,7 +88,16 @@ class PixelSampler {
  public:
   PixelSampler() = default;
   PixelSampler(uint64_t seed, uint32_t x, uint32_t y, SampleSequence seq)
-      : base_(hash_combine(hash_combine(mix64(seed), x), y)), seq_(seq) {}
+      : base_(hash_combine(column_key(seed, x), y)), seq_(seq) {}
+  // The same stream from its column's key: a block of pixels hashes each
+  // column once instead of three times per pixel.
+  static uint64_t column_key(uint64_t seed, uint32_t x) { return hash_combine(mix64(seed), x); }
+  static PixelSampler in_column(uint64_t column, uint32_t y, SampleSequence seq) {
+    PixelSampler p;
+    p.base_ = hash_combine(column, y);
+    p.seq_ = seq;
+    return p;
+  }
   // A free-standing stream (tests, probes) keyed by one number.
   PixelSampler(uint64_t seed, uint64_t stream, SampleSequence seq)
       : base_(hash_combine(mix64(seed ^ 0x5bd1e995u), stream)), seq_(seq) {}

@@ -36,8 +36,7 @@ std::optional<glm::vec4> sample_slot(const MaterialInfo& m, scene::TextureSlot s
 
 }  // namespace
 
-TrianglePoint triangle_point(const MeshInfo& info, unsigned prim, float u, float v) {
-  TrianglePoint t;
+void triangle_point(TrianglePoint& t, const MeshInfo& info, unsigned prim, float u, float v) {
   t.info = &info;
   t.mesh = info.mesh;
   const scene::Mesh& mesh = *info.mesh;
@@ -50,7 +49,11 @@ TrianglePoint triangle_point(const MeshInfo& info, unsigned prim, float u, float
   t.b0 = 1.0f - u - v;
   const glm::vec3& p0 = mesh.positions[t.i0];
   t.mesh_normal = glm::cross(mesh.positions[t.i1] - p0, mesh.positions[t.i2] - p0);
-  t.mesh_area2 = std::sqrt(glm::dot(t.mesh_normal, t.mesh_normal));
+}
+
+TrianglePoint triangle_point(const MeshInfo& info, unsigned prim, float u, float v) {
+  TrianglePoint t;
+  triangle_point(t, info, prim, u, v);
   return t;
 }
 
@@ -60,11 +63,12 @@ float texture_lod(const TrianglePoint& tri, float area_scale, const Texture& tex
   glm::vec2 e1 = c[1] - c[0], e2 = c[2] - c[0];
   const Texture::Level& top = tex.levels.front();
   float texel_area2 = std::abs(e1.x * e2.y - e1.y * e2.x) * static_cast<float>(top.width) * top.height;
-  float world_area2 = tri.mesh_area2 * area_scale;
+  float world_area2 = tri.mesh_area2() * area_scale;
   if (!(texel_area2 > 0.0f) || !(world_area2 > 0.0f) || !(footprint > 0.0f)) return 0.0f;
   // Texels per world unit times the footprint (Akenine-Moeller et al.,
   // "Texture Level of Detail Strategies for Real-Time Ray Tracing", 2019).
-  return std::log2(footprint) + 0.5f * std::log2(texel_area2 / world_area2);
+  // log2(footprint) + 0.5 log2(texel_area2 / world_area2), with one log2.
+  return 0.5f * std::log2(footprint * footprint * (texel_area2 / world_area2));
 }
 
 glm::vec4 base_color(const MaterialInfo& m, const TrianglePoint& tri, float area_scale, float footprint,
@@ -99,14 +103,16 @@ float hit_alpha(const MaterialInfo& m, const TrianglePoint& tri, float area_scal
   return base_color(m, tri, area_scale, footprint, colors.alpha).a;
 }
 
-SurfacePoint surface_point(const TraceScene& s, unsigned instance, unsigned prim, float u, float v,
-                           const glm::vec3& ray_dir, float cone_width_at_hit) {
-  SurfacePoint sp;
+void surface_point(SurfacePoint& sp, const TraceScene& s, unsigned instance, unsigned prim, float u, float v,
+                   const glm::vec3& ray_dir, float cone_width_at_hit) {
   sp.instance = instance;
   sp.inst = &s.instances[instance];
   sp.material = &s.materials[sp.inst->material];
+  sp.back_face = false;
+  sp.has_color = false;
+  sp.vertex_color = glm::vec4(1.0f);
   const scene::Mesh& mesh = *sp.inst->mesh;
-  sp.tri = triangle_point(*sp.inst->info, prim, u, v);
+  triangle_point(sp.tri, *sp.inst->info, prim, u, v);
   const TrianglePoint& t = sp.tri;
 
   glm::vec3 p = t.lerp(mesh.positions);
@@ -134,6 +140,12 @@ SurfacePoint surface_point(const TraceScene& s, unsigned instance, unsigned prim
     sp.has_color = true;
     sp.vertex_color = t.lerp(mesh.colors);
   }
+}
+
+SurfacePoint surface_point(const TraceScene& s, unsigned instance, unsigned prim, float u, float v,
+                           const glm::vec3& ray_dir, float cone_width_at_hit) {
+  SurfacePoint sp;
+  surface_point(sp, s, instance, prim, u, v, ray_dir, cone_width_at_hit);
   return sp;
 }
 
@@ -148,8 +160,18 @@ glm::vec3 offset_origin(const SurfacePoint& sp, const glm::vec3& towards) {
 
 SurfaceLook surface_look(const SurfacePoint& sp) {
   SurfaceLook look;
+  surface_look(look, sp);
+  return look;
+}
+
+void surface_look(SurfaceLook& look, const SurfacePoint& sp) {
+  look.glow = glm::vec3(0.0f);
   const MaterialInfo& m = *sp.material;
   look.colors = scene::surface_colors(m.material, sp.has_color ? &sp.vertex_color : nullptr);
+  if (!m.textured) {
+    look.color = glm::vec4(1.0f, 1.0f, 1.0f, look.colors.alpha);  // what base_color gives without textures
+    return;
+  }
   float scale = sp.inst->area_scale;
   look.color = base_color(m, sp.tri, scale, sp.footprint, look.colors.alpha);
   if (auto detail = sample_slot(m, scene::TextureSlot::Detail, sp.tri, scale, sp.footprint))
@@ -159,7 +181,6 @@ SurfaceLook surface_look(const SurfacePoint& sp) {
     if (auto decal = sample_slot(m, d, sp.tri, scale, sp.footprint))
       look.color = glm::vec4(glm::mix(glm::vec3(look.color), glm::vec3(*decal), decal->a), look.color.a);
   if (auto glow = sample_slot(m, scene::TextureSlot::Glow, sp.tri, scale, sp.footprint)) look.glow = glm::vec3(*glow);
-  return look;
 }
 
 }  // namespace lx::trace

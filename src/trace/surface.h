@@ -14,6 +14,7 @@
 // same functions, at the same texture level.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include <glm/glm.hpp>
@@ -30,7 +31,10 @@ struct TrianglePoint {
   uint32_t i0 = 0, i1 = 0, i2 = 0;
   float b0 = 1.0f, b1 = 0.0f, b2 = 0.0f;
   glm::vec3 mesh_normal{0.0f};  // cross(p1 - p0, p2 - p0) in mesh space, as wound
-  float mesh_area2 = 0.0f;      // its length: twice the triangle's area
+
+  // Its length, twice the triangle's area: only texture lookups need it, so
+  // it is not paid for at every hit.
+  float mesh_area2() const { return std::sqrt(glm::dot(mesh_normal, mesh_normal)); }
 
   template <class T>
   T lerp(const std::vector<T>& v) const {
@@ -40,6 +44,8 @@ struct TrianglePoint {
 
 // From Embree's primitive ID and barycentrics (u weights vertex 1, v vertex 2).
 TrianglePoint triangle_point(const MeshInfo& mesh, unsigned prim, float u, float v);
+// The same, written in place (see surface_point's in-place form).
+void triangle_point(TrianglePoint& out, const MeshInfo& mesh, unsigned prim, float u, float v);
 
 struct SurfacePoint {
   unsigned instance = 0;
@@ -59,6 +65,10 @@ struct SurfacePoint {
 
 SurfacePoint surface_point(const TraceScene& s, unsigned instance, unsigned prim, float u, float v,
                            const glm::vec3& ray_dir, float cone_width_at_hit);
+// The same, written into `out` field by field, for callers that keep
+// surface points in an array (no temporary to copy).
+void surface_point(SurfacePoint& out, const TraceScene& s, unsigned instance, unsigned prim, float u, float v,
+                   const glm::vec3& ray_dir, float cone_width_at_hit);
 
 // The point slightly off the surface on the side `towards` points to, for
 // rays leaving it.
@@ -83,5 +93,6 @@ struct SurfaceLook {
   glm::vec3 glow{0.0f};
 };
 SurfaceLook surface_look(const SurfacePoint& sp);
+void surface_look(SurfaceLook& out, const SurfacePoint& sp);  // in place, as surface_point's
 
 }  // namespace lx::trace

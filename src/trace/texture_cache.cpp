@@ -27,7 +27,13 @@ inline glm::vec4 texel(const Texture::Level& l, uint32_t x, uint32_t y) {
 
 inline uint32_t wrap(int64_t i, uint32_t n, bool repeat) {
   if (repeat) {
-    int64_t m = i % static_cast<int64_t>(n);
+    // After reduce(), texel indices lie within one period of [0, n): no
+    // 64-bit division (eight per trilinear lookup) is needed for them.
+    const int64_t w = n;
+    if (i >= 0 && i < w) return static_cast<uint32_t>(i);
+    if (i < 0 && i >= -w) return static_cast<uint32_t>(i + w);
+    if (i >= w && i < 2 * w) return static_cast<uint32_t>(i - w);
+    int64_t m = i % w;
     return static_cast<uint32_t>(m < 0 ? m + n : m);
   }
   return static_cast<uint32_t>(std::clamp<int64_t>(i, 0, n - 1));

@@ -187,6 +187,9 @@ class Tracer {
   // For benchmarks that time raw Embree on the same scene: the top-level
   // RTCScene (an `RTCScene`, as void* so this header needs no Embree).
   void* embree_scene() const;
+  // And the `TraceScene` its alpha-test filters read from their context
+  // (trace_scene.h's RayContext), as void* for the same reason.
+  const void* filter_scene() const;
   size_t triangle_count() const;
 
  private:

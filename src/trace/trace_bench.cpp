@@ -1,9 +1,9 @@
-// Tracer throughput against raw Embree on the same rays, in the same run:
-// each iteration renders with the tracer (shading, light lists, sampling,
-// filters and all) and then casts the same camera rays, and for the shadow
-// case the same cone-sampled shadow rays (made beforehand, untimed), with
-// bare rtcIntersect1 / rtcOccluded1 on the tracer's own Embree scene. Counters: Mrays/s of both
-// and their ratio (the target is at least 0.75).
+// Tracer throughput against raw Embree on the same rays, in the same run
+// (trace/embree_baseline.h): each iteration renders with the tracer and then
+// casts the same camera rays, and for the shadow case the same cone-sampled
+// shadow rays, with bare rtcIntersect1 / rtcOccluded1. Counters: Mrays/s of
+// both and their ratio (the target is at least 0.75). The sample hall has
+// the same comparison in bench/render_sample_bench.cpp.
 //
 // The penumbra benchmarks time a render to a fixed error (RMSE 2% of the
 // lit value against a 4096-sample reference): cone sampling with Sobol
@@ -11,19 +11,11 @@
 // numbers.
 #include <benchmark/benchmark.h>
 
-#include <chrono>
 #include <cmath>
 #include <map>
 #include <memory>
 
-#include <embree3/rtcore.h>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
-#include "scene/lighting.h"
-#include "trace/sampler.h"
-#include "trace/sphere_light.h"
+#include "trace/embree_baseline.h"
 #include "trace/test_scenes.h"
 #include "trace/trace.h"
 
@@ -68,117 +60,12 @@ TraceOptions options(bool shadows, int threads) {
   return o;
 }
 
-// The same rays for bare Embree: camera rays through pixel centres and,
-// for the shadow case, kShadowSamples cone samples per light in reach, from
-// the same per-pixel streams. Made once, before any timing.
-struct RaySet {
-  std::vector<RTCRayHit> primary;
-  std::vector<RTCRay> shadow;
-};
-
-RTCRay make_ray(const glm::vec3& o, const glm::vec3& d, float tnear, float tfar) {
-  RTCRay r{};
-  r.org_x = o.x;
-  r.org_y = o.y;
-  r.org_z = o.z;
-  r.dir_x = d.x;
-  r.dir_y = d.y;
-  r.dir_z = d.z;
-  r.tnear = tnear;
-  r.tfar = tfar;
-  r.mask = 0xffffffffu;
-  return r;
-}
-
-RaySet make_rays(const Bench& b) {
-  auto* root = static_cast<RTCScene>(b.tracer->embree_scene());
-  const scene::Scene& s = b.scene;
-  RaySet set;
-  RTCIntersectContext ctx;
-  for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x) {
-      Tracer::Ray r = Tracer::camera_ray(s.camera, kW, kH, x + 0.5f, y + 0.5f);
-      RTCRayHit rh{};
-      rh.ray = make_ray(r.origin, r.dir, r.tnear, r.tfar);
-      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-      set.primary.push_back(rh);
-      rtcInitIntersectContext(&ctx);
-      rtcIntersect1(root, &ctx, &rh);
-      if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
-      glm::vec3 p = r.origin + rh.ray.tfar * r.dir;
-      glm::vec3 n = glm::normalize(glm::vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
-      if (glm::dot(n, r.dir) > 0) n = -n;
-      glm::vec3 o = p + n * 0.01f;
-      PixelSampler sampler(0, static_cast<uint32_t>(x), static_cast<uint32_t>(y), SampleSequence::Sobol);
-      for (size_t i = 0; i < s.lights.size(); ++i) {
-        const scene::PointLight& l = s.lights[i];
-        glm::vec3 to = l.position - p;
-        if (glm::length(to) - l.emitter_radius >= scene::influence_radius(scene::Attenuation::Vanilla, l.radius)) continue;
-        if (glm::dot(n, to) <= -l.emitter_radius) continue;
-        SphereView view(p, l.position, l.emitter_radius, LightSampling::Cone);
-        auto u = sampler.pair(dim::light(static_cast<uint32_t>(i), 0));
-        for (int j = 0; j < kShadowSamples; ++j) {
-          SphereSample smp = view.sample(u(static_cast<uint32_t>(j)));
-          glm::vec3 d = smp.point - o;
-          float len = glm::length(d);
-          set.shadow.push_back(make_ray(o, d / len, 0.0f, len * (1 - 1e-4f)));
-        }
-      }
-    }
-  return set;
-}
-
-// Casts the set (the shadow rays only when asked); returns the rays cast.
-uint64_t raw_embree(const Bench& b, const RaySet& set, bool shadows, int threads) {
-  auto* root = static_cast<RTCScene>(b.tracer->embree_scene());
-  tbb::task_arena arena(threads > 0 ? threads : tbb::this_task_arena::max_concurrency());
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, set.primary.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
-      RTCIntersectContext ctx;
-      rtcInitIntersectContext(&ctx);
-      for (size_t i = r.begin(); i != r.end(); ++i) {
-        RTCRayHit rh = set.primary[i];
-        rtcIntersect1(root, &ctx, &rh);
-        benchmark::DoNotOptimize(rh.hit.geomID);
-      }
-    });
-    if (!shadows) return;
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, set.shadow.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
-      RTCIntersectContext ctx;
-      rtcInitIntersectContext(&ctx);
-      for (size_t i = r.begin(); i != r.end(); ++i) {
-        RTCRay ray = set.shadow[i];
-        rtcOccluded1(root, &ctx, &ray);
-        benchmark::DoNotOptimize(ray.tfar);
-      }
-    });
-  });
-  return set.primary.size() + (shadows ? set.shadow.size() : 0);
-}
-
 void trace_vs_embree(benchmark::State& state, Bench& b, bool shadows) {
-  int threads = static_cast<int>(state.range(0));
-  TraceOptions o = options(shadows, threads);
-  static std::map<const Bench*, RaySet> sets;
+  TraceOptions o = options(shadows, static_cast<int>(state.range(0)));
+  static std::map<const Bench*, baseline::RaySet> sets;
   auto it = sets.find(&b);
-  if (it == sets.end()) it = sets.emplace(&b, make_rays(b)).first;
-  const RaySet& set = it->second;
-  double t_trace = 0, t_raw = 0;
-  uint64_t r_trace = 0, r_raw = 0;
-  for (auto _ : state) {
-    TraceResult r = b.tracer->render(b.scene.camera, o);
-    t_trace += r.stats.seconds;
-    r_trace += r.stats.rays();
-    auto start = std::chrono::steady_clock::now();
-    r_raw += raw_embree(b, set, shadows, threads);
-    t_raw += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
-  double trace_rate = r_trace / t_trace / 1e6, raw_rate = r_raw / t_raw / 1e6;
-  state.counters["trace_Mrays/s"] = trace_rate;
-  state.counters["embree_Mrays/s"] = raw_rate;
-  state.counters["ratio"] = trace_rate / raw_rate;
-  state.counters["rays/frame"] = static_cast<double>(r_trace) / state.iterations();
-  state.counters["Mtris"] = b.tracer->triangle_count() / 1e6;
+  if (it == sets.end()) it = sets.emplace(&b, baseline::make_rays(*b.tracer, b.scene, b.scene.camera, kW, kH, kShadowSamples)).first;
+  baseline::compare(state, *b.tracer, b.scene.camera, o, it->second);
 }
 
 void BM_TraceRoomPrimary(benchmark::State& s) { trace_vs_embree(s, room(), false); }

@@ -52,7 +52,7 @@ void filter_hits(const RTCFilterFunctionNArguments* args) {
     // space, and the cosine is unchanged by rotation and uniform scale.
     glm::vec3 dir(RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
                   RTCRayN_dir_z(args->ray, args->N, i));
-    float denom = glm::length(dir) * tri.mesh_area2;
+    float denom = glm::length(dir) * tri.mesh_area2();
     float cos_i = denom > 0.0f ? std::abs(glm::dot(dir, tri.mesh_normal)) / denom : 1.0f;
     float t = RTCRayN_tfar(args->ray, args->N, i);
     float footprint = (ctx->cone_width + t * ctx->cone_spread) / std::max(cos_i, 1e-3f);
@@ -157,7 +157,10 @@ void TraceScene::build(const scene::Scene& sc, const scene::TextureDecoder& deco
   }
   textures = TextureCache(sc, decoder, wanted, notes);
   for (MaterialInfo& m : materials) {
-    for (size_t slot = 0; slot < scene::kTextureSlots; ++slot) m.textures[slot] = textures.get(m.material.textures[slot].texture);
+    for (size_t slot = 0; slot < scene::kTextureSlots; ++slot) {
+      m.textures[slot] = textures.get(m.material.textures[slot].texture);
+      m.textured = m.textured || m.textures[slot];
+    }
     m.alpha_test = m.material.alpha_mode == scene::AlphaMode::Test;
     m.blend = m.material.alpha_mode == scene::AlphaMode::Blend;
     m.additive = m.blend && m.material.dst_blend == scene::BlendFactor::One;

@@ -20,6 +20,7 @@ namespace lx::trace {
 struct MaterialInfo {
   scene::Material material;
   std::array<const Texture*, scene::kTextureSlots> textures{};  // nullptr: slot unused
+  bool textured = false;  // any slot has a texture
   bool alpha_test = false;
   bool blend = false;
   bool additive = false;  // blended with dst factor One: glows and flames, which cast no shadow

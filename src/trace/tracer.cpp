@@ -85,6 +85,7 @@ LightSetup setup_lights(const TraceScene& ts, const TraceOptions& o, const scene
   const scene::Scene& s = ts.source;
   LightSetup ls;
   ls.emitter_radius.resize(s.lights.size());
+  if (o.shadows == Shadows::None) ls.table = LightTable(s.lights, o.attenuation);
   std::vector<LightReach> reach;
   for (size_t i = 0; i < s.lights.size(); ++i) {
     const scene::PointLight& l = s.lights[i];
@@ -173,6 +174,7 @@ Tracer::Tracer(const scene::Scene& scene, scene::TextureDecoder decoder)
 Tracer::~Tracer() = default;
 
 void* Tracer::embree_scene() const { return impl_->scene.root; }
+const void* Tracer::filter_scene() const { return &impl_->scene; }
 size_t Tracer::triangle_count() const { return impl_->scene.triangles; }
 
 std::vector<std::string> Tracer::warnings() const {
@@ -201,9 +203,9 @@ Tracer::Ray ray_from_frame(const CameraFrame& f, const scene::Camera& c, int wid
   r.origin = c.position;
   r.dir = glm::normalize(f.forward + f.right * (sx * th * aspect) + f.up * (sy * th));
   // The planes are at fixed depth along the view axis, as a projection's are.
-  float along = glm::dot(r.dir, f.forward);
-  r.tnear = c.near_plane / along;
-  r.tfar = c.far_plane / along;
+  float inv_along = 1.0f / glm::dot(r.dir, f.forward);
+  r.tnear = c.near_plane * inv_along;
+  r.tfar = c.far_plane * inv_along;
   return r;
 }
 
@@ -230,6 +232,7 @@ TraceResult Tracer::render(const scene::Camera& camera, const TraceOptions& o, c
   const scene::Environment& env = ts.source.environment;
   ctx.background = o.background.value_or(env.fog ? env.fog_color : glm::vec3(0.0f));
   ctx.mis = o.mis && o.shadows == Shadows::Soft && o.area_mode == AreaMode::Area;
+  ctx.sun_direction = glm::normalize(env.sun_direction);
   if (camera.orthographic) {
     ctx.cone_width = camera.ortho_height / static_cast<float>(o.height);
   } else {
@@ -247,6 +250,10 @@ TraceResult Tracer::render(const scene::Camera& camera, const TraceOptions& o, c
   sum.width = W;
   sum.height = H;
   sum.rgba.assign(static_cast<size_t>(W) * H * 4, 0.0f);
+  if (!progressive) r.rgba8.assign(sum.rgba.size(), 0);
+  const float spp = static_cast<float>(o.spp);
+  // Pixel samplers are made only when something draws from them.
+  const bool sampled = o.spp > 1 || o.shadows != Shadows::None || o.bounces > 0;
 
   std::atomic<uint64_t> n_primary{0}, n_shadow{0}, n_bounce{0};
   std::atomic<bool> stop{false};
@@ -282,8 +289,14 @@ TraceResult Tracer::render(const scene::Camera& camera, const TraceOptions& o, c
           }
         PixelSampler samplers[16];
         glm::vec3 acc[16];
+        if (sampled) {
+          uint64_t column[4];
+          for (int x = bx; x < std::min(bx + 4, x1); ++x)
+            column[x - bx] = PixelSampler::column_key(o.seed, static_cast<uint32_t>(x));
+          for (int k = 0; k < count; ++k)
+            samplers[k] = PixelSampler::in_column(column[xs[k] - bx], static_cast<uint32_t>(ys[k]), o.sequence);
+        }
         for (int k = 0; k < count; ++k) {
-          samplers[k] = PixelSampler(o.seed, static_cast<uint32_t>(xs[k]), static_cast<uint32_t>(ys[k]), o.sequence);
           const float* px = sum.at(xs[k], ys[k]);
           acc[k] = glm::vec3(px[0], px[1], px[2]);
         }
@@ -302,11 +315,23 @@ TraceResult Tracer::render(const scene::Camera& camera, const TraceOptions& o, c
               const InstanceInfo& in = ts.instances[hit[k].instance];
               if (in.mesh) __builtin_prefetch(in.mesh->indices.data() + 3 * static_cast<size_t>(hit[k].prim));
             }
-          for (int k = 0; k < count; ++k)
-            acc[k] += resolve_camera_sample(ctx, ray[k], hit[k], samplers[k], static_cast<uint32_t>(s), rays);
+          resolve_camera_packet(ctx, ray, hit, count, samplers, static_cast<uint32_t>(s), acc, rays);
         }
         for (int k = 0; k < count; ++k) {
           float* px = sum.at(xs[k], ys[k]);
+          if (!progressive) {
+            // One pass holds every sample: the tile's pixels are final, and
+            // are finished here, in parallel and while they are in cache.
+            glm::vec3 c = acc[k] / spp;
+            uint8_t* b = r.rgba8.data() + (px - sum.rgba.data());
+            for (int i = 0; i < 3; ++i) {
+              px[i] = c[i];
+              b[i] = scene::to_byte(c[i]);
+            }
+            px[3] = 1.0f;
+            b[3] = 255;
+            continue;
+          }
           px[0] = acc[k].x;
           px[1] = acc[k].y;
           px[2] = acc[k].z;
@@ -352,7 +377,15 @@ TraceResult Tracer::render(const scene::Camera& camera, const TraceOptions& o, c
     }
   });
 
-  finish(sum, stop ? samples_done : o.spp, r);
+  if (progressive) {
+    finish(sum, stop ? samples_done : o.spp, r);
+  } else if (stop) {
+    // Tiles never started stay black, with alpha 1 like the rest.
+    for (size_t i = 3; i < r.rgba8.size(); i += 4) {
+      sum.rgba[i] = 1.0f;
+      r.rgba8[i] = 255;
+    }
+  }
   r.cancelled = stop.load();
   r.stats = stats_now();
   r.stats.samples_per_pixel = stop ? samples_done : o.spp;

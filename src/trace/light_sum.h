@@ -1,0 +1,48 @@
+// The unshadowed sum over a light list, lit + sum_i light_term_i, four
+// lights at a time. lighting.h's light_term is the definition; this is the
+// same sequence of float operations on each lane, over the lights'
+// constants kept in arrays, so that the compiler can evaluate a block of
+// lights with SIMD instructions. The terms are then added to lit one at a
+// time in list order, so the result is bit for bit the scalar sum
+// (light_sum_test.cpp holds it to that). The ray tracer's primary rays
+// spent more time in this loop than anywhere else of their own.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "scene/lighting.h"
+
+namespace lx::trace {
+
+class LightTable {
+ public:
+  LightTable() = default;
+  LightTable(std::span<const scene::PointLight> lights, scene::Attenuation mode);
+
+  // lit + the terms of the lights `list` names (indices into the lights
+  // the table was made from), for a surface with this diffuse colour.
+  glm::vec3 sum(glm::vec3 lit, std::span<const int> list, const glm::vec3& p, const glm::vec3& n,
+                const glm::vec3& diffuse) const;
+
+  // Four points that share one list, as structure of arrays ([axis][lane]):
+  // lit[c][k] += each light's term at point k, in list order, the same
+  // operations as sum() on each lane. One light per step for all four
+  // points, so the steps' long chains of square roots and divisions run
+  // side by side.
+  struct Points4 {
+    float p[3][4], n[3][4], diffuse[3][4];
+  };
+  void sum4(float lit[3][4], std::span<const int> list, const Points4& q) const;
+
+ private:
+  scene::Attenuation mode_ = scene::Attenuation::Vanilla;
+  // By light index: position, effective radius, cull radius, and colour
+  // with the sign of a negative light folded in (exact: negation commutes
+  // with rounding).
+  std::vector<float> x_, y_, z_, radius_, cut_, r_, g_, b_;
+};
+
+}  // namespace lx::trace
