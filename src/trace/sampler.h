@@ -43,13 +43,28 @@ inline uint32_t reverse_bits(uint32_t x) {
 // Sobol dimension 0 (the van der Corput sequence) and dimension 1, as
 // 32-bit fixed-point fractions.
 inline uint32_t sobol_dim0(uint32_t index) { return reverse_bits(index); }
-inline uint32_t sobol_dim1(uint32_t index) {
+constexpr uint32_t sobol_dim1_bitwise(uint32_t index) {
   // Dimension 1's generator matrix is the upper-triangular Pascal matrix
   // mod 2: column k is v_k with v_0 = 1/2 and v_k = v_{k-1} ^ (v_{k-1} >> 1).
   uint32_t result = 0;
   uint32_t v = 0x80000000u;
   for (; index; index >>= 1, v ^= v >> 1) result ^= v & (0u - (index & 1u));
   return result;
+}
+// The product is linear over GF(2), so it is the XOR of the products of the
+// index's four bytes: four lookups in tables made at compile time, where the
+// loop above runs once per bit of a scrambled (full 32-bit) index.
+struct SobolDim1Tables {
+  uint32_t t[4][256];
+  constexpr SobolDim1Tables() : t{} {
+    for (uint32_t b = 0; b < 4; ++b)
+      for (uint32_t i = 0; i < 256; ++i) t[b][i] = sobol_dim1_bitwise(i << (8 * b));
+  }
+};
+inline constexpr SobolDim1Tables kSobolDim1{};
+inline uint32_t sobol_dim1(uint32_t index) {
+  return kSobolDim1.t[0][index & 0xffu] ^ kSobolDim1.t[1][(index >> 8) & 0xffu] ^
+         kSobolDim1.t[2][(index >> 16) & 0xffu] ^ kSobolDim1.t[3][index >> 24];
 }
 
 // Burley's nested uniform scramble: an Owen scramble of the bits of x taken

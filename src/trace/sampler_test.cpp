@@ -34,6 +34,15 @@ TEST(Sobol, FirstDimensionsAreTheKnownSequence) {
   }
 }
 
+TEST(Sobol, ByteTablesGiveTheBitwiseProduct) {
+  // Every single bit, and hashed 32-bit indices such as scrambling makes.
+  for (uint32_t b = 0; b < 32; ++b) EXPECT_EQ(sobol_dim1(1u << b), sobol_dim1_bitwise(1u << b)) << b;
+  for (uint32_t i = 0; i < 100000; ++i) {
+    uint32_t x = static_cast<uint32_t>(mix64(i));
+    ASSERT_EQ(sobol_dim1(x), sobol_dim1_bitwise(x)) << x;
+  }
+}
+
 TEST(Sobol, OwenScrambleIsABijectionKeepingPrefixes) {
   // Flips may depend only on higher digits: values sharing their top k bits
   // still share them after scrambling.
