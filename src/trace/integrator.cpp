@@ -87,21 +87,22 @@ glm::vec3 shade(const RenderContext& ctx, const SurfacePoint& sp, const SurfaceL
 void unshadowed_lit(const RenderContext& ctx, const SurfacePoint* sp, const SurfaceLook* look, const int* lanes,
                     int n, std::span<const int> list, glm::vec3* lit) {
   const scene::Environment& env = ctx.scene.source.environment;
+  for (int j = 0; j < n; ++j) {
+    int k = lanes[j];
+    lit[k] = scene::base_lighting(env, look[k].colors, sp[k].normal, ctx.sun_direction);
+  }
   for (int b = 0; b < n; b += 4) {
-    float acc[3][4];
-    LightTable::Points4 q;
+    LightTable::Lanes4 q;
+    glm::vec3 spare[4];
     for (int j = 0; j < 4; ++j) {
-      int k = lanes[std::min(b + j, n - 1)];  // a short group repeats its last lane
-      glm::vec3 base = scene::base_lighting(env, look[k].colors, sp[k].normal, ctx.sun_direction);
-      for (int c = 0; c < 3; ++c) {
-        acc[c][j] = base[c];
-        q.p[c][j] = sp[k].position[c];
-        q.n[c][j] = sp[k].normal[c];
-        q.diffuse[c][j] = look[k].colors.diffuse[c];
-      }
+      int k = lanes[std::min(b + j, n - 1)];  // a short group repeats its last lane, into a spare
+      q.p[j] = &sp[k].position;
+      q.n[j] = &sp[k].normal;
+      q.diffuse[j] = &look[k].colors.diffuse;
+      spare[j] = lit[k];
+      q.lit[j] = b + j < n ? &lit[k] : &spare[j];
     }
-    ctx.lights.table.sum4(acc, list, q);
-    for (int j = 0; j < 4 && b + j < n; ++j) lit[lanes[b + j]] = {acc[0][j], acc[1][j], acc[2][j]};
+    ctx.lights.table.sum4(q, list);
   }
 }
 
@@ -211,9 +212,10 @@ void resolve_camera_packet(const RenderContext& ctx, const Tracer::Ray* rays, co
                 !material_of(ts, h.instance).blend;
   }
   for (int k = 0; k < count; ++k)
+    if (simple[k]) surface_point_begin(sp[k], ts, first[k].instance, first[k].prim, first[k].u, first[k].v);
+  for (int k = 0; k < count; ++k)
     if (simple[k]) {
-      const Hit& h = first[k];
-      surface_point(sp[k], ts, h.instance, h.prim, h.u, h.v, rays[k].dir, ctx.cone_width + h.t * ctx.cone_spread);
+      surface_point_end(sp[k], rays[k].dir, ctx.cone_width + first[k].t * ctx.cone_spread);
       // A culled back face lets the ray go on: the general path takes it.
       if (sp[k].back_face && !sp[k].material->material.two_sided) simple[k] = false;
     }

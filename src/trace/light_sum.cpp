@@ -83,15 +83,24 @@ glm::vec3 sum_lights(glm::vec3 lit, std::span<const int> list, const glm::vec3& 
 }
 
 template <scene::Attenuation M>
-void sum_points(float lit[3][4], std::span<const int> list, const LightTable::Points4& q, const float* X,
-                const float* Y, const float* Z, const float* R, const float* C, const float* CR, const float* CG,
-                const float* CB) {
+void sum_points(const LightTable::Lanes4& q, std::span<const int> list, const float* X, const float* Y, const float* Z,
+                const float* R, const float* C, const float* CR, const float* CG, const float* CB) {
   const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
-  const __m128 px = _mm_loadu_ps(q.p[0]), py = _mm_loadu_ps(q.p[1]), pz = _mm_loadu_ps(q.p[2]);
-  const __m128 nx = _mm_loadu_ps(q.n[0]), ny = _mm_loadu_ps(q.n[1]), nz = _mm_loadu_ps(q.n[2]);
-  const __m128 kx = _mm_loadu_ps(q.diffuse[0]), ky = _mm_loadu_ps(q.diffuse[1]), kz = _mm_loadu_ps(q.diffuse[2]);
-  __m128 ar = _mm_loadu_ps(lit[0]), ag = _mm_loadu_ps(lit[1]), ab = _mm_loadu_ps(lit[2]);
+  auto lanes = [](const glm::vec3* const* v, int c) { return _mm_setr_ps((*v[0])[c], (*v[1])[c], (*v[2])[c], (*v[3])[c]); };
+  const __m128 px = lanes(q.p, 0), py = lanes(q.p, 1), pz = lanes(q.p, 2);
+  const __m128 nx = lanes(q.n, 0), ny = lanes(q.n, 1), nz = lanes(q.n, 2);
+  const __m128 kx = lanes(q.diffuse, 0), ky = lanes(q.diffuse, 1), kz = lanes(q.diffuse, 2);
+  __m128 ar = lanes(q.lit, 0), ag = lanes(q.lit, 1), ab = lanes(q.lit, 2);
+  // A sphere around the four points: a light whose reach misses it adds
+  // +0 to every lane, so it is skipped (the grid's lists are a superset).
+  glm::vec3 centre = 0.25f * (((*q.p[0] + *q.p[1]) + *q.p[2]) + *q.p[3]);
+  float spread = 0.0f;
+  for (int j = 0; j < 4; ++j) spread = std::max(spread, glm::length(*q.p[j] - centre));
+  spread = spread * 1.001f + 1e-3f;  // rounding in the distances above
   for (int i : list) {
+    glm::vec3 to(X[i] - centre.x, Y[i] - centre.y, Z[i] - centre.z);
+    float reach = C[i] + spread;
+    if (glm::dot(to, to) > reach * reach) continue;
     // As sum_lights, with one light for all lanes instead of one point.
     __m128 dx = _mm_sub_ps(_mm_set1_ps(X[i]), px), dy = _mm_sub_ps(_mm_set1_ps(Y[i]), py),
            dz = _mm_sub_ps(_mm_set1_ps(Z[i]), pz);
@@ -108,17 +117,19 @@ void sum_points(float lit[3][4], std::span<const int> list, const LightTable::Po
     ag = _mm_add_ps(ag, _mm_and_ps(on, _mm_mul_ps(_mm_mul_ps(s, _mm_set1_ps(CG[i])), ky)));
     ab = _mm_add_ps(ab, _mm_and_ps(on, _mm_mul_ps(_mm_mul_ps(s, _mm_set1_ps(CB[i])), kz)));
   }
-  _mm_storeu_ps(lit[0], ar);
-  _mm_storeu_ps(lit[1], ag);
-  _mm_storeu_ps(lit[2], ab);
+  alignas(16) float r[4], g[4], b[4];
+  _mm_store_ps(r, ar);
+  _mm_store_ps(g, ag);
+  _mm_store_ps(b, ab);
+  for (int j = 0; j < 4; ++j) *q.lit[j] = glm::vec3(r[j], g[j], b[j]);
 }
 
 }  // namespace
 
-void LightTable::sum4(float lit[3][4], std::span<const int> list, const Points4& q) const {
+void LightTable::sum4(const Lanes4& q, std::span<const int> list) const {
   if (list.empty()) return;
   auto run = [&](auto fn) {
-    fn(lit, list, q, x_.data(), y_.data(), z_.data(), radius_.data(), cut_.data(), r_.data(), g_.data(), b_.data());
+    fn(q, list, x_.data(), y_.data(), z_.data(), radius_.data(), cut_.data(), r_.data(), g_.data(), b_.data());
   };
   switch (mode_) {
     case scene::Attenuation::Vanilla: return run(sum_points<scene::Attenuation::Vanilla>);

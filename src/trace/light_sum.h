@@ -27,15 +27,18 @@ class LightTable {
   glm::vec3 sum(glm::vec3 lit, std::span<const int> list, const glm::vec3& p, const glm::vec3& n,
                 const glm::vec3& diffuse) const;
 
-  // Four points that share one list, as structure of arrays ([axis][lane]):
-  // lit[c][k] += each light's term at point k, in list order, the same
-  // operations as sum() on each lane. One light per step for all four
-  // points, so the steps' long chains of square roots and divisions run
-  // side by side.
-  struct Points4 {
-    float p[3][4], n[3][4], diffuse[3][4];
+  // Four points that share one list: *lit[k] += each light's term at point
+  // k, in list order, the same operations as sum() on each lane. One light
+  // per step for all four points, so the steps' long chains of square roots
+  // and divisions run side by side. The lanes are read and written in place
+  // (packing them into arrays first stalled on store forwarding).
+  struct Lanes4 {
+    const glm::vec3* p[4];
+    const glm::vec3* n[4];
+    const glm::vec3* diffuse[4];
+    glm::vec3* lit[4];
   };
-  void sum4(float lit[3][4], std::span<const int> list, const Points4& q) const;
+  void sum4(const Lanes4& q, std::span<const int> list) const;
 
  private:
   scene::Attenuation mode_ = scene::Attenuation::Vanilla;

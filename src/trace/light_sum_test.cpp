@@ -79,9 +79,8 @@ TEST(LightTable, SumOfFourPointsIsTheScalarSumBitForBit) {
     std::vector<int> list;
     for (size_t i = 0; i < lights.size(); ++i)
       if (f(300 + static_cast<int>(i)) < 0.75f) list.push_back(static_cast<int>(i));
-    LightTable::Points4 q;
-    float lit[3][4];
-    glm::vec3 p[4], n[4], dif[4], base[4];
+    glm::vec3 p[4], n[4], dif[4], base[4], lit[4];
+    LightTable::Lanes4 q;
     for (int j = 0; j < 4; ++j) {
       int k = 10 * j;
       p[j] = glm::vec3(f(k) - 0.5f, f(k + 1) - 0.5f, f(k + 2) * 0.3f) * 1500.0f;
@@ -89,23 +88,21 @@ TEST(LightTable, SumOfFourPointsIsTheScalarSumBitForBit) {
       n[j] = glm::normalize(glm::vec3(f(k + 4) - 0.5f, f(k + 5) - 0.5f, f(k + 6)));
       dif[j] = {f(k + 7), f(k + 8), 0.5f};
       base[j] = glm::vec3(0.05f * j);
-      for (int c = 0; c < 3; ++c) {
-        q.p[c][j] = p[j][c];
-        q.n[c][j] = n[j][c];
-        q.diffuse[c][j] = dif[j][c];
-      }
+      q.p[j] = &p[j];
+      q.n[j] = &n[j];
+      q.diffuse[j] = &dif[j];
+      q.lit[j] = &lit[j];
     }
     for (scene::Attenuation a : {scene::Attenuation::Vanilla, scene::Attenuation::OpenMW, scene::Attenuation::Physical}) {
-      for (int j = 0; j < 4; ++j)
-        for (int c = 0; c < 3; ++c) lit[c][j] = base[j][c];
-      LightTable(lights, a).sum4(lit, list, q);
+      for (int j = 0; j < 4; ++j) lit[j] = base[j];
+      LightTable(lights, a).sum4(q, list);
       for (int j = 0; j < 4; ++j) {
         scene::SurfaceColors sc{glm::vec3(0.0f), dif[j], glm::vec3(0.0f), 1.0f};
         glm::vec3 want = base[j];
         for (int i : list) want += scene::light_term(lights[i], a, sc, lights[i].position, p[j], n[j]);
         lit_lanes += want.x != base[j].x;
         for (int c = 0; c < 3; ++c)
-          ASSERT_EQ(bits(lit[c][j]), bits(want[c])) << "trial " << trial << " lane " << j << " channel " << c;
+          ASSERT_EQ(bits(lit[j][c]), bits(want[c])) << "trial " << trial << " lane " << j << " channel " << c;
       }
     }
   }

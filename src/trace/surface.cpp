@@ -103,8 +103,7 @@ float hit_alpha(const MaterialInfo& m, const TrianglePoint& tri, float area_scal
   return base_color(m, tri, area_scale, footprint, colors.alpha).a;
 }
 
-void surface_point(SurfacePoint& sp, const TraceScene& s, unsigned instance, unsigned prim, float u, float v,
-                   const glm::vec3& ray_dir, float cone_width_at_hit) {
+void surface_point_begin(SurfacePoint& sp, const TraceScene& s, unsigned instance, unsigned prim, float u, float v) {
   sp.instance = instance;
   sp.inst = &s.instances[instance];
   sp.material = &s.materials[sp.inst->material];
@@ -117,12 +116,22 @@ void surface_point(SurfacePoint& sp, const TraceScene& s, unsigned instance, uns
 
   glm::vec3 p = t.lerp(mesh.positions);
   sp.position = glm::vec3(sp.inst->to_world * glm::vec4(p, 1.0f));
-  glm::vec3 ng = sp.inst->winding * (sp.inst->normal_to_world * t.mesh_normal);
+  // Not yet unit: surface_point_end normalises both.
+  sp.geo_normal = sp.inst->winding * (sp.inst->normal_to_world * t.mesh_normal);
+  if (sp.inst->info->normals) sp.normal = sp.inst->normal_to_world * t.lerp(mesh.normals);
+  if (sp.inst->info->colors) {
+    sp.has_color = true;
+    sp.vertex_color = t.lerp(mesh.colors);
+  }
+}
+
+void surface_point_end(SurfacePoint& sp, const glm::vec3& ray_dir, float cone_width_at_hit) {
+  glm::vec3 ng = sp.geo_normal;
   float len2 = glm::dot(ng, ng);
   sp.geo_normal = len2 > 0.0f ? ng * (1.0f / std::sqrt(len2)) : -ray_dir;
+  glm::vec3 n = sp.normal;
   sp.normal = sp.geo_normal;
   if (sp.inst->info->normals) {
-    glm::vec3 n = sp.inst->normal_to_world * t.lerp(mesh.normals);
     float l2 = glm::dot(n, n);
     if (l2 > 0.0f && std::isfinite(l2)) sp.normal = n * (1.0f / std::sqrt(l2));
   }
@@ -136,10 +145,12 @@ void surface_point(SurfacePoint& sp, const TraceScene& s, unsigned instance, uns
     if (!sp.inst->info->normals) sp.normal = -sp.normal;
   }
   sp.footprint = cone_width_at_hit / std::max(std::abs(cos_i), 1e-3f);
-  if (sp.inst->info->colors) {
-    sp.has_color = true;
-    sp.vertex_color = t.lerp(mesh.colors);
-  }
+}
+
+void surface_point(SurfacePoint& sp, const TraceScene& s, unsigned instance, unsigned prim, float u, float v,
+                   const glm::vec3& ray_dir, float cone_width_at_hit) {
+  surface_point_begin(sp, s, instance, prim, u, v);
+  surface_point_end(sp, ray_dir, cone_width_at_hit);
 }
 
 SurfacePoint surface_point(const TraceScene& s, unsigned instance, unsigned prim, float u, float v,

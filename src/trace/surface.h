@@ -69,6 +69,12 @@ SurfacePoint surface_point(const TraceScene& s, unsigned instance, unsigned prim
 // surface points in an array (no temporary to copy).
 void surface_point(SurfacePoint& out, const TraceScene& s, unsigned instance, unsigned prim, float u, float v,
                    const glm::vec3& ray_dir, float cone_width_at_hit);
+// surface_point in two halves, for a packet's lanes: the fetches and
+// transforms of every lane, then the normalisations of every lane, so that
+// each loop's lanes are short independent chains the CPU runs side by side.
+// Between the two the normals are not unit yet.
+void surface_point_begin(SurfacePoint& out, const TraceScene& s, unsigned instance, unsigned prim, float u, float v);
+void surface_point_end(SurfacePoint& sp, const glm::vec3& ray_dir, float cone_width_at_hit);
 
 // The point slightly off the surface on the side `towards` points to, for
 // rays leaving it.

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <mutex>
+
+#include <immintrin.h>
 
 #include <tbb/parallel_for.h>
 
@@ -53,16 +56,41 @@ glm::vec4 nearest(const Texture::Level& l, glm::vec2 uv, const scene::TextureBin
   return texel(l, wrap(x, l.width, b.wrap_s), wrap(y, l.height, b.wrap_t));
 }
 
-glm::vec4 bilinear(const Texture::Level& l, glm::vec2 uv, const scene::TextureBinding& b) {
+// Bilinear and trilinear filtering in one SSE register per RGBA value (a
+// glm::vec4 crosses calls in two registers and went through the stack at
+// every step), on texel values 0..255: the bytes widen to floats in three
+// instructions, and one division by 255 at the end of a lookup replaces a
+// table load per channel and texel. lerp4 is glm::mix's a * (1 - t) + b * t.
+inline __m128 texel4(const Texture::Level& l, uint32_t x, uint32_t y) {
+  const uint8_t* p = l.rgba.data() + (static_cast<size_t>(y) * l.width + x) * 4;
+  int32_t word;
+  std::memcpy(&word, p, 4);
+  const __m128i zero = _mm_setzero_si128();
+  __m128i v = _mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128(word), zero), zero);
+  return _mm_cvtepi32_ps(v);
+}
+
+inline __m128 lerp4(__m128 a, __m128 b, float t) {
+  return _mm_add_ps(_mm_mul_ps(a, _mm_set1_ps(1.0f - t)), _mm_mul_ps(b, _mm_set1_ps(t)));
+}
+
+// From 0..255 to 0..1.
+inline glm::vec4 to_vec4(__m128 v) {
+  alignas(16) float f[4];
+  _mm_store_ps(f, _mm_div_ps(v, _mm_set1_ps(255.0f)));
+  return {f[0], f[1], f[2], f[3]};
+}
+
+inline __m128 bilinear(const Texture::Level& l, glm::vec2 uv, const scene::TextureBinding& b) {
   float x = uv.x * l.width - 0.5f, y = uv.y * l.height - 0.5f;
   float fx0 = std::floor(x), fy0 = std::floor(y);
   float fx = x - fx0, fy = y - fy0;
   auto x0 = static_cast<int64_t>(fx0), y0 = static_cast<int64_t>(fy0);
   uint32_t xa = wrap(x0, l.width, b.wrap_s), xb = wrap(x0 + 1, l.width, b.wrap_s);
   uint32_t ya = wrap(y0, l.height, b.wrap_t), yb = wrap(y0 + 1, l.height, b.wrap_t);
-  glm::vec4 top = glm::mix(texel(l, xa, ya), texel(l, xb, ya), fx);
-  glm::vec4 bottom = glm::mix(texel(l, xa, yb), texel(l, xb, yb), fx);
-  return glm::mix(top, bottom, fy);
+  __m128 top = lerp4(texel4(l, xa, ya), texel4(l, xb, ya), fx);
+  __m128 bottom = lerp4(texel4(l, xa, yb), texel4(l, xb, yb), fx);
+  return lerp4(top, bottom, fy);
 }
 
 void check_level(const scene::TextureLevel& l, size_t i, uint32_t want_w, uint32_t want_h) {
@@ -134,16 +162,16 @@ glm::vec4 sample_texture(const Texture& t, glm::vec2 uv, float lod, const scene:
   uv = {reduce(uv.x, b.wrap_s), reduce(uv.y, b.wrap_t)};
   if (!b.mipmaps || t.levels.size() == 1 || !(lod > 0.0f)) {
     const Texture::Level& l = t.levels.front();
-    return b.linear ? bilinear(l, uv, b) : nearest(l, uv, b);
+    return b.linear ? to_vec4(bilinear(l, uv, b)) : nearest(l, uv, b);
   }
   float max_level = static_cast<float>(t.levels.size() - 1);
   lod = std::min(lod, max_level);
   if (!b.linear) return nearest(t.levels[static_cast<size_t>(std::lround(lod))], uv, b);
   auto l0 = static_cast<size_t>(lod);
   float f = lod - static_cast<float>(l0);
-  glm::vec4 a = bilinear(t.levels[l0], uv, b);
-  if (f <= 0.0f || l0 + 1 >= t.levels.size()) return a;
-  return glm::mix(a, bilinear(t.levels[l0 + 1], uv, b), f);
+  __m128 a = bilinear(t.levels[l0], uv, b);
+  if (f <= 0.0f || l0 + 1 >= t.levels.size()) return to_vec4(a);
+  return to_vec4(lerp4(a, bilinear(t.levels[l0 + 1], uv, b), f));
 }
 
 TextureCache::TextureCache(const scene::Scene& scene, const scene::TextureDecoder& decode,
