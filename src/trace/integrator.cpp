@@ -82,7 +82,7 @@ glm::vec3 shade(const RenderContext& ctx, const SurfacePoint& sp, const SurfaceL
 }
 
 // Unshadowed, unbounced light at the lanes `lanes` names, which share one
-// light list: four at a time through LightTable::sum4. The same value for
+// light list: four or eight at a time through LightTable::sum_lanes. The same value for
 // each as direct_lit gives.
 void unshadowed_lit(const RenderContext& ctx, const SurfacePoint* sp, const SurfaceLook* look, const int* lanes,
                     int n, std::span<const int> list, glm::vec3* lit) {
@@ -91,10 +91,11 @@ void unshadowed_lit(const RenderContext& ctx, const SurfacePoint* sp, const Surf
     int k = lanes[j];
     lit[k] = scene::base_lighting(env, look[k].colors, sp[k].normal, ctx.sun_direction);
   }
-  for (int b = 0; b < n; b += 4) {
-    LightTable::Lanes4 q;
-    glm::vec3 spare[4];
-    for (int j = 0; j < 4; ++j) {
+  const int width = n > 4 ? LightTable::lane_width() : 4;
+  for (int b = 0; b < n; b += width) {
+    LightTable::Lanes q;
+    glm::vec3 spare[LightTable::kMaxLanes];
+    for (int j = 0; j < width; ++j) {
       int k = lanes[std::min(b + j, n - 1)];  // a short group repeats its last lane, into a spare
       q.p[j] = &sp[k].position;
       q.n[j] = &sp[k].normal;
@@ -102,7 +103,7 @@ void unshadowed_lit(const RenderContext& ctx, const SurfacePoint* sp, const Surf
       spare[j] = lit[k];
       q.lit[j] = b + j < n ? &lit[k] : &spare[j];
     }
-    ctx.lights.table.sum4(q, list);
+    ctx.lights.table.sum_lanes(q, list, width);
   }
 }
 

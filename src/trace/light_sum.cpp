@@ -9,34 +9,62 @@ namespace lx::trace {
 
 namespace {
 
-// SSE2 (every x86-64 CPU). Each intrinsic below is one IEEE operation of
-// lighting.h's scalar code, in its order, so every lane rounds as the
-// scalar code does. For inputs that are not NaN, max_ps/min_ps agree with
-// std::max, std::min and std::clamp as written there.
-template <scene::Attenuation M>
-inline __m128 attenuate(__m128 r, __m128 cut, __m128 d) {
-  const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f), three = _mm_set1_ps(3.0f);
-  if constexpr (M == scene::Attenuation::Physical) {
-    __m128 q = _mm_div_ps(d, cut);
-    __m128 w = _mm_sub_ps(one, _mm_mul_ps(_mm_mul_ps(_mm_mul_ps(q, q), q), q));
-    w = _mm_min_ps(_mm_max_ps(w, zero), one);
-    __m128 a = _mm_div_ps(r, _mm_mul_ps(three, d));
-    return _mm_mul_ps(_mm_mul_ps(_mm_mul_ps(a, a), w), w);
-  } else {
-    // x / 0.25 is exactly x * 4 (a power of two), at a fraction of a division's latency.
-    __m128 x = _mm_mul_ps(_mm_sub_ps(_mm_div_ps(d, cut), _mm_set1_ps(0.75f)), _mm_set1_ps(4.0f));
-    x = _mm_min_ps(_mm_max_ps(x, zero), one);
-    __m128 base = _mm_div_ps(r, _mm_mul_ps(three, d));
-    if constexpr (M == scene::Attenuation::Vanilla) {
-      __m128 fade = _mm_sub_ps(one, _mm_mul_ps(x, x));
-      return _mm_mul_ps(_mm_mul_ps(base, fade), fade);
-    } else {
-      __m128 g = _mm_sub_ps(one, _mm_mul_ps(x, x));
-      __m128 f = _mm_sub_ps(one, _mm_mul_ps(g, g));
-      return _mm_mul_ps(base, _mm_sub_ps(one, f));
-    }
-  }
+struct LightArrays {
+  const float *x, *y, *z, *radius, *cut, *r, *g, *b;
+};
+
+// SSE2, on every x86-64 CPU: four lanes.
+namespace sse {
+using V = __m128;
+constexpr int kWidth = 4;
+inline V vzero() { return _mm_setzero_ps(); }
+inline V vset(float f) { return _mm_set1_ps(f); }
+inline V vlanes(const glm::vec3* const* v, int c) { return _mm_setr_ps((*v[0])[c], (*v[1])[c], (*v[2])[c], (*v[3])[c]); }
+inline V vadd(V a, V b) { return _mm_add_ps(a, b); }
+inline V vsub(V a, V b) { return _mm_sub_ps(a, b); }
+inline V vmul(V a, V b) { return _mm_mul_ps(a, b); }
+inline V vdiv(V a, V b) { return _mm_div_ps(a, b); }
+inline V vsqrt(V a) { return _mm_sqrt_ps(a); }
+inline V vmax(V a, V b) { return _mm_max_ps(a, b); }
+inline V vmin(V a, V b) { return _mm_min_ps(a, b); }
+inline V vlt(V a, V b) { return _mm_cmplt_ps(a, b); }
+inline V vgt(V a, V b) { return _mm_cmpgt_ps(a, b); }
+inline V vand(V a, V b) { return _mm_and_ps(a, b); }
+inline V vandnot(V a, V b) { return _mm_andnot_ps(a, b); }
+inline V vor(V a, V b) { return _mm_or_ps(a, b); }
+inline void vstore(float* f, V a) { _mm_store_ps(f, a); }
+#include "trace/light_sum_lanes.inc"
+}  // namespace sse
+
+// AVX, where the CPU has it (LightTable::lane_width): eight lanes. No FMA
+// is enabled, so no multiply and add is fused and every lane still rounds
+// as the scalar code does.
+#pragma GCC push_options
+#pragma GCC target("avx")
+namespace avx {
+using V = __m256;
+constexpr int kWidth = 8;
+inline V vzero() { return _mm256_setzero_ps(); }
+inline V vset(float f) { return _mm256_set1_ps(f); }
+inline V vlanes(const glm::vec3* const* v, int c) {
+  return _mm256_setr_ps((*v[0])[c], (*v[1])[c], (*v[2])[c], (*v[3])[c], (*v[4])[c], (*v[5])[c], (*v[6])[c], (*v[7])[c]);
 }
+inline V vadd(V a, V b) { return _mm256_add_ps(a, b); }
+inline V vsub(V a, V b) { return _mm256_sub_ps(a, b); }
+inline V vmul(V a, V b) { return _mm256_mul_ps(a, b); }
+inline V vdiv(V a, V b) { return _mm256_div_ps(a, b); }
+inline V vsqrt(V a) { return _mm256_sqrt_ps(a); }
+inline V vmax(V a, V b) { return _mm256_max_ps(a, b); }
+inline V vmin(V a, V b) { return _mm256_min_ps(a, b); }
+inline V vlt(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
+inline V vgt(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
+inline V vand(V a, V b) { return _mm256_and_ps(a, b); }
+inline V vandnot(V a, V b) { return _mm256_andnot_ps(a, b); }
+inline V vor(V a, V b) { return _mm256_or_ps(a, b); }
+inline void vstore(float* f, V a) { _mm256_store_ps(f, a); }
+#include "trace/light_sum_lanes.inc"
+}  // namespace avx
+#pragma GCC pop_options
 
 inline __m128 gather(const float* a, const int* i) { return _mm_setr_ps(a[i[0]], a[i[1]], a[i[2]], a[i[3]]); }
 
@@ -59,7 +87,7 @@ glm::vec3 sum_lights(glm::vec3 lit, std::span<const int> list, const glm::vec3& 
     __m128 d = _mm_sqrt_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz)));
     __m128 dd = _mm_max_ps(d, one);  // max(d, kMinLightDistance)
     __m128 cut = gather(C, idx);
-    __m128 att = attenuate<M>(gather(R, idx), cut, dd);
+    __m128 att = sse::attenuate<M>(gather(R, idx), cut, dd);
     __m128 c = _mm_div_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, dx), _mm_mul_ps(ny, dy)), _mm_mul_ps(nz, dz)), d);
     __m128 positive = _mm_cmpgt_ps(d, zero);
     __m128 ndotl = _mm_or_ps(_mm_and_ps(positive, _mm_max_ps(c, zero)), _mm_andnot_ps(positive, one));
@@ -82,59 +110,26 @@ glm::vec3 sum_lights(glm::vec3 lit, std::span<const int> list, const glm::vec3& 
   return {out[0], out[1], out[2]};
 }
 
-template <scene::Attenuation M>
-void sum_points(const LightTable::Lanes4& q, std::span<const int> list, const float* X, const float* Y, const float* Z,
-                const float* R, const float* C, const float* CR, const float* CG, const float* CB) {
-  const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
-  auto lanes = [](const glm::vec3* const* v, int c) { return _mm_setr_ps((*v[0])[c], (*v[1])[c], (*v[2])[c], (*v[3])[c]); };
-  const __m128 px = lanes(q.p, 0), py = lanes(q.p, 1), pz = lanes(q.p, 2);
-  const __m128 nx = lanes(q.n, 0), ny = lanes(q.n, 1), nz = lanes(q.n, 2);
-  const __m128 kx = lanes(q.diffuse, 0), ky = lanes(q.diffuse, 1), kz = lanes(q.diffuse, 2);
-  __m128 ar = lanes(q.lit, 0), ag = lanes(q.lit, 1), ab = lanes(q.lit, 2);
-  // A sphere around the four points: a light whose reach misses it adds
-  // +0 to every lane, so it is skipped (the grid's lists are a superset).
-  glm::vec3 centre = 0.25f * (((*q.p[0] + *q.p[1]) + *q.p[2]) + *q.p[3]);
-  float spread = 0.0f;
-  for (int j = 0; j < 4; ++j) spread = std::max(spread, glm::length(*q.p[j] - centre));
-  spread = spread * 1.001f + 1e-3f;  // rounding in the distances above
-  for (int i : list) {
-    glm::vec3 to(X[i] - centre.x, Y[i] - centre.y, Z[i] - centre.z);
-    float reach = C[i] + spread;
-    if (glm::dot(to, to) > reach * reach) continue;
-    // As sum_lights, with one light for all lanes instead of one point.
-    __m128 dx = _mm_sub_ps(_mm_set1_ps(X[i]), px), dy = _mm_sub_ps(_mm_set1_ps(Y[i]), py),
-           dz = _mm_sub_ps(_mm_set1_ps(Z[i]), pz);
-    __m128 d = _mm_sqrt_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz)));
-    __m128 dd = _mm_max_ps(d, one);
-    __m128 cut = _mm_set1_ps(C[i]);
-    __m128 att = attenuate<M>(_mm_set1_ps(R[i]), cut, dd);
-    __m128 c = _mm_div_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, dx), _mm_mul_ps(ny, dy)), _mm_mul_ps(nz, dz)), d);
-    __m128 positive = _mm_cmpgt_ps(d, zero);
-    __m128 ndotl = _mm_or_ps(_mm_and_ps(positive, _mm_max_ps(c, zero)), _mm_andnot_ps(positive, one));
-    __m128 s = _mm_mul_ps(att, ndotl);
-    __m128 on = _mm_and_ps(_mm_cmplt_ps(dd, cut), _mm_cmpgt_ps(att, zero));
-    ar = _mm_add_ps(ar, _mm_and_ps(on, _mm_mul_ps(_mm_mul_ps(s, _mm_set1_ps(CR[i])), kx)));
-    ag = _mm_add_ps(ag, _mm_and_ps(on, _mm_mul_ps(_mm_mul_ps(s, _mm_set1_ps(CG[i])), ky)));
-    ab = _mm_add_ps(ab, _mm_and_ps(on, _mm_mul_ps(_mm_mul_ps(s, _mm_set1_ps(CB[i])), kz)));
-  }
-  alignas(16) float r[4], g[4], b[4];
-  _mm_store_ps(r, ar);
-  _mm_store_ps(g, ag);
-  _mm_store_ps(b, ab);
-  for (int j = 0; j < 4; ++j) *q.lit[j] = glm::vec3(r[j], g[j], b[j]);
-}
 
 }  // namespace
 
-void LightTable::sum4(const Lanes4& q, std::span<const int> list) const {
+int LightTable::lane_width() {
+  static const int width = __builtin_cpu_supports("avx") ? 8 : 4;
+  return width;
+}
+
+void LightTable::sum_lanes(const Lanes& q, std::span<const int> list, int width) const {
   if (list.empty()) return;
-  auto run = [&](auto fn) {
-    fn(q, list, x_.data(), y_.data(), z_.data(), radius_.data(), cut_.data(), r_.data(), g_.data(), b_.data());
-  };
+  const LightArrays L{x_.data(), y_.data(), z_.data(), radius_.data(), cut_.data(), r_.data(), g_.data(), b_.data()};
+  const bool wide = width == 8 && lane_width() == 8;
+  auto run = [&](auto sse, auto avx) { wide ? avx(q, 8, list, L) : sse(q, width, list, L); };
   switch (mode_) {
-    case scene::Attenuation::Vanilla: return run(sum_points<scene::Attenuation::Vanilla>);
-    case scene::Attenuation::OpenMW: return run(sum_points<scene::Attenuation::OpenMW>);
-    case scene::Attenuation::Physical: return run(sum_points<scene::Attenuation::Physical>);
+    case scene::Attenuation::Vanilla:
+      return run(sse::sum_lanes_all<scene::Attenuation::Vanilla>, avx::sum_lanes_all<scene::Attenuation::Vanilla>);
+    case scene::Attenuation::OpenMW:
+      return run(sse::sum_lanes_all<scene::Attenuation::OpenMW>, avx::sum_lanes_all<scene::Attenuation::OpenMW>);
+    case scene::Attenuation::Physical:
+      return run(sse::sum_lanes_all<scene::Attenuation::Physical>, avx::sum_lanes_all<scene::Attenuation::Physical>);
   }
 }
 

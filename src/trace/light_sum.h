@@ -27,18 +27,23 @@ class LightTable {
   glm::vec3 sum(glm::vec3 lit, std::span<const int> list, const glm::vec3& p, const glm::vec3& n,
                 const glm::vec3& diffuse) const;
 
-  // Four points that share one list: *lit[k] += each light's term at point
-  // k, in list order, the same operations as sum() on each lane. One light
-  // per step for all four points, so the steps' long chains of square roots
-  // and divisions run side by side. The lanes are read and written in place
-  // (packing them into arrays first stalled on store forwarding).
-  struct Lanes4 {
-    const glm::vec3* p[4];
-    const glm::vec3* n[4];
-    const glm::vec3* diffuse[4];
-    glm::vec3* lit[4];
+  // The first `width` (4 or 8) points of q, which share one list: *lit[k] +=
+  // each light's term at point k, in list order, the same operations as
+  // sum() on each lane. One light per step for all the lanes, so the steps'
+  // long chains of square roots and divisions run side by side. The lanes
+  // are read and written in place (packing them into arrays first stalled
+  // on store forwarding).
+  static constexpr int kMaxLanes = 8;
+  struct Lanes {
+    const glm::vec3* p[kMaxLanes];
+    const glm::vec3* n[kMaxLanes];
+    const glm::vec3* diffuse[kMaxLanes];
+    glm::vec3* lit[kMaxLanes];
   };
-  void sum4(const Lanes4& q, std::span<const int> list) const;
+  void sum_lanes(const Lanes& q, std::span<const int> list, int width) const;
+  // 8 where the CPU has AVX (eight lanes in one register), else 4 (SSE2).
+  // A width of 8 without AVX runs as two groups of 4, with the same result.
+  static int lane_width();
 
  private:
   scene::Attenuation mode_ = scene::Attenuation::Vanilla;

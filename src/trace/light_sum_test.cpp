@@ -61,8 +61,9 @@ TEST(LightTable, SumIsTheScalarSumBitForBit) {
   EXPECT_GT(lit_terms, 10000);  // most draws do light the point
 }
 
-// Four points over one list, each lane against the scalar sum at its point.
-TEST(LightTable, SumOfFourPointsIsTheScalarSumBitForBit) {
+// Eight points over one list, four (SSE) and eight (AVX, where the CPU has
+// it) at a time, each lane against the scalar sum at its point.
+TEST(LightTable, LaneSumsAreTheScalarSumBitForBit) {
   int lit_lanes = 0;
   for (int trial = 0; trial < 1000; ++trial) {
     uint64_t h = mix64(static_cast<uint64_t>(trial) * 31 + 5);
@@ -79,11 +80,13 @@ TEST(LightTable, SumOfFourPointsIsTheScalarSumBitForBit) {
     std::vector<int> list;
     for (size_t i = 0; i < lights.size(); ++i)
       if (f(300 + static_cast<int>(i)) < 0.75f) list.push_back(static_cast<int>(i));
-    glm::vec3 p[4], n[4], dif[4], base[4], lit[4];
-    LightTable::Lanes4 q;
-    for (int j = 0; j < 4; ++j) {
+    constexpr int kLanes = LightTable::kMaxLanes;
+    glm::vec3 p[kLanes], n[kLanes], dif[kLanes], base[kLanes], lit[kLanes];
+    LightTable::Lanes q;
+    for (int j = 0; j < kLanes; ++j) {
       int k = 10 * j;
-      p[j] = glm::vec3(f(k) - 0.5f, f(k + 1) - 0.5f, f(k + 2) * 0.3f) * 1500.0f;
+      // Spread out, or all close together (so that the lanes' sphere is small).
+      p[j] = glm::vec3(f(k) - 0.5f, f(k + 1) - 0.5f, f(k + 2) * 0.3f) * (trial % 2 ? 1500.0f : 40.0f);
       if (j == 3 && !lights.empty() && f(k + 3) < 0.2f) p[j] = lights[0].position;  // a light at the point
       n[j] = glm::normalize(glm::vec3(f(k + 4) - 0.5f, f(k + 5) - 0.5f, f(k + 6)));
       dif[j] = {f(k + 7), f(k + 8), 0.5f};
@@ -93,20 +96,23 @@ TEST(LightTable, SumOfFourPointsIsTheScalarSumBitForBit) {
       q.diffuse[j] = &dif[j];
       q.lit[j] = &lit[j];
     }
+    for (int width : {4, 8})
     for (scene::Attenuation a : {scene::Attenuation::Vanilla, scene::Attenuation::OpenMW, scene::Attenuation::Physical}) {
-      for (int j = 0; j < 4; ++j) lit[j] = base[j];
-      LightTable(lights, a).sum4(q, list);
-      for (int j = 0; j < 4; ++j) {
+      for (int j = 0; j < kLanes; ++j) lit[j] = base[j];
+      LightTable(lights, a).sum_lanes(q, list, width);  // the first `width` lanes
+      for (int j = 0; j < width; ++j) {
         scene::SurfaceColors sc{glm::vec3(0.0f), dif[j], glm::vec3(0.0f), 1.0f};
         glm::vec3 want = base[j];
         for (int i : list) want += scene::light_term(lights[i], a, sc, lights[i].position, p[j], n[j]);
         lit_lanes += want.x != base[j].x;
         for (int c = 0; c < 3; ++c)
-          ASSERT_EQ(bits(lit[j][c]), bits(want[c])) << "trial " << trial << " lane " << j << " channel " << c;
+          ASSERT_EQ(bits(lit[j][c]), bits(want[c]))
+              << "trial " << trial << " width " << width << " lane " << j << " channel " << c;
       }
     }
   }
-  EXPECT_GT(lit_lanes, 2000);  // the draws do light a good share of the lanes (2,928 of 12,000)
+  EXPECT_GT(lit_lanes, 6000);  // the draws do light a good share of the 36,000 lanes checked
+  RecordProperty("lane_width", LightTable::lane_width());
 }
 
 TEST(LightTable, BlackSurfacesAndEmptyListsAddNothing) {

@@ -178,6 +178,8 @@ class Tracer {
     float tnear, tfar;
   };
   static Ray camera_ray(const scene::Camera& camera, int width, int height, float x, float y);
+  // Four at once, as the renderer makes them (SSE); each is camera_ray's.
+  static void camera_rays4(const scene::Camera& camera, int width, int height, const float* x, const float* y, Ray* out);
 
   // Problems met while building (bad instances, textures that failed) and
   // during the last render. Each distinct message once.

@@ -5,6 +5,7 @@
 #include <mutex>
 #include <set>
 
+#include <immintrin.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -209,7 +210,49 @@ Tracer::Ray ray_from_frame(const CameraFrame& f, const scene::Camera& c, int wid
   return r;
 }
 
+// ray_from_frame for four perspective rays at once, in SSE: the same
+// operations in the same order on each lane (glm's normalize is v times
+// 1 / sqrt(dot(v, v))), so each ray is bit for bit the one ray_from_frame
+// gives (CameraRays.FourAtOnceAreTheSingleRays).
+void perspective_rays4(const CameraFrame& f, const scene::Camera& c, int width, int height, const float* x,
+                       const float* y, Tracer::Ray* out) {
+  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  const __m128 two = _mm_set1_ps(2.0f), one = _mm_set1_ps(1.0f), th = _mm_set1_ps(f.tan_half);
+  __m128 sx = _mm_sub_ps(_mm_div_ps(_mm_mul_ps(two, _mm_loadu_ps(x)), _mm_set1_ps(static_cast<float>(width))), one);
+  __m128 sy = _mm_sub_ps(one, _mm_div_ps(_mm_mul_ps(two, _mm_loadu_ps(y)), _mm_set1_ps(static_cast<float>(height))));
+  __m128 a = _mm_mul_ps(_mm_mul_ps(sx, th), _mm_set1_ps(aspect)), b = _mm_mul_ps(sy, th);
+  __m128 v[3];
+  for (int k = 0; k < 3; ++k)
+    v[k] = _mm_add_ps(_mm_add_ps(_mm_set1_ps(f.forward[k]), _mm_mul_ps(_mm_set1_ps(f.right[k]), a)),
+                      _mm_mul_ps(_mm_set1_ps(f.up[k]), b));
+  __m128 len2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(v[0], v[0]), _mm_mul_ps(v[1], v[1])), _mm_mul_ps(v[2], v[2]));
+  __m128 inv = _mm_div_ps(one, _mm_sqrt_ps(len2));
+  for (int k = 0; k < 3; ++k) v[k] = _mm_mul_ps(v[k], inv);
+  __m128 along = _mm_add_ps(_mm_add_ps(_mm_mul_ps(v[0], _mm_set1_ps(f.forward.x)), _mm_mul_ps(v[1], _mm_set1_ps(f.forward.y))),
+                            _mm_mul_ps(v[2], _mm_set1_ps(f.forward.z)));
+  __m128 inv_along = _mm_div_ps(one, along);
+  alignas(16) float d[3][4], tn[4], tf[4];
+  for (int k = 0; k < 3; ++k) _mm_store_ps(d[k], v[k]);
+  _mm_store_ps(tn, _mm_mul_ps(_mm_set1_ps(c.near_plane), inv_along));
+  _mm_store_ps(tf, _mm_mul_ps(_mm_set1_ps(c.far_plane), inv_along));
+  for (int j = 0; j < 4; ++j) {
+    out[j].origin = c.position;
+    out[j].dir = {d[0][j], d[1][j], d[2][j]};
+    out[j].tnear = tn[j];
+    out[j].tfar = tf[j];
+  }
+}
+
 }  // namespace
+
+void Tracer::camera_rays4(const scene::Camera& c, int width, int height, const float* x, const float* y, Ray* out) {
+  CameraFrame f = camera_frame(c);
+  if (c.orthographic) {
+    for (int j = 0; j < 4; ++j) out[j] = ray_from_frame(f, c, width, height, x[j], y[j]);
+    return;
+  }
+  perspective_rays4(f, c, width, height, x, y, out);
+}
 
 Tracer::Ray Tracer::camera_ray(const scene::Camera& c, int width, int height, float x, float y) {
   return ray_from_frame(camera_frame(c), c, width, height, x, y);
@@ -303,10 +346,16 @@ TraceResult Tracer::render(const scene::Camera& camera, const TraceOptions& o, c
         for (int s = first; s < last; ++s) {
           Ray ray[16];
           Hit hit[16];
+          alignas(16) float fx[16], fy[16];
           for (int k = 0; k < count; ++k) {
             glm::vec2 j = o.spp == 1 ? glm::vec2(0.5f) : samplers[k].get2d(dim::kPixel, static_cast<uint32_t>(s));
-            ray[k] = ray_from_frame(frame, camera, W, H, static_cast<float>(xs[k]) + j.x, static_cast<float>(ys[k]) + j.y);
+            fx[k] = static_cast<float>(xs[k]) + j.x;
+            fy[k] = static_cast<float>(ys[k]) + j.y;
           }
+          int k = 0;
+          if (!camera.orthographic)
+            for (; k + 4 <= count; k += 4) perspective_rays4(frame, camera, W, H, fx + k, fy + k, ray + k);
+          for (; k < count; ++k) ray[k] = ray_from_frame(frame, camera, W, H, fx[k], fy[k]);
           intersect_packet(ts, ray, count, hit, ctx.cone_width, ctx.cone_spread);
           rays.primary += static_cast<uint64_t>(count);
           // Start the lanes' triangle fetches before shading the first.
@@ -322,7 +371,7 @@ TraceResult Tracer::render(const scene::Camera& camera, const TraceOptions& o, c
           if (!progressive) {
             // One pass holds every sample: the tile's pixels are final, and
             // are finished here, in parallel and while they are in cache.
-            glm::vec3 c = acc[k] / spp;
+            glm::vec3 c = o.spp == 1 ? acc[k] : acc[k] / spp;
             uint8_t* b = r.rgba8.data() + (px - sum.rgba.data());
             for (int i = 0; i < 3; ++i) {
               px[i] = c[i];

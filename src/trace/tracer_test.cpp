@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "core/error.h"
 #include "trace/test_scenes.h"
@@ -288,6 +289,43 @@ TEST(Tracer, BouncesAddLightAndMisAgreesWithNextEventAlone) {
   EXPECT_GT(add_mis, 0.0);
   EXPECT_NEAR(add_mis, add_nee, 0.05 * add_nee);
   EXPECT_GT(red_tint, 0.0) << "the red wall bleeds onto the floor";
+}
+
+TEST(CameraRays, FourAtOnceAreTheSingleRays) {
+  // The renderer makes its perspective rays four at a time; the tests and
+  // benchmarks make theirs one at a time. They must be the same rays.
+  auto same = [](float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  int checked = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    scene::Camera c;
+    float t = static_cast<float>(trial);
+    c.position = {std::sin(t) * 3000.0f, std::cos(t * 1.3f) * 2000.0f, 100.0f + 50.0f * t};
+    c.target = c.position + glm::vec3(std::cos(t * 0.7f), std::sin(t * 0.9f), std::sin(t * 0.3f) - 0.2f);
+    c.fov_degrees = 30.0f + t * 0.5f;
+    c.near_plane = 1.0f + t;
+    c.far_plane = 50000.0f;
+    c.orthographic = trial % 10 == 9;
+    c.ortho_height = 800.0f;
+    const int w = 320 + trial, h = 180 + trial / 2;
+    float x[4], y[4];
+    for (int j = 0; j < 4; ++j) {
+      x[j] = static_cast<float>((trial * 37 + j * 11) % w) + 0.25f * static_cast<float>(j);
+      y[j] = static_cast<float>((trial * 53 + j * 7) % h) + 0.5f;
+    }
+    Tracer::Ray four[4];
+    Tracer::camera_rays4(c, w, h, x, y, four);
+    for (int j = 0; j < 4; ++j) {
+      Tracer::Ray one = Tracer::camera_ray(c, w, h, x[j], y[j]);
+      for (int k = 0; k < 3; ++k) {
+        ASSERT_TRUE(same(four[j].origin[k], one.origin[k])) << trial << " lane " << j;
+        ASSERT_TRUE(same(four[j].dir[k], one.dir[k])) << trial << " lane " << j << " axis " << k;
+      }
+      ASSERT_TRUE(same(four[j].tnear, one.tnear)) << trial;
+      ASSERT_TRUE(same(four[j].tfar, one.tfar)) << trial;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 800);
 }
 
 }  // namespace
