@@ -59,7 +59,7 @@ glm::vec4 nearest(const Texture::Level& l, glm::vec2 uv, const scene::TextureBin
 // Bilinear and trilinear filtering in one SSE register per RGBA value (a
 // glm::vec4 crosses calls in two registers and went through the stack at
 // every step), on texel values 0..255: the bytes widen to floats in three
-// instructions, and one division by 255 at the end of a lookup replaces a
+// instructions, and one scaling by 1/255 at the end of a lookup replaces a
 // table load per channel and texel. lerp4 is glm::mix's a * (1 - t) + b * t.
 inline __m128 texel4(const Texture::Level& l, uint32_t x, uint32_t y) {
   const uint8_t* p = l.rgba.data() + (static_cast<size_t>(y) * l.width + x) * 4;
@@ -74,10 +74,12 @@ inline __m128 lerp4(__m128 a, __m128 b, float t) {
   return _mm_add_ps(_mm_mul_ps(a, _mm_set1_ps(1.0f - t)), _mm_mul_ps(b, _mm_set1_ps(t)));
 }
 
-// From 0..255 to 0..1.
+// From 0..255 to 0..1: a multiply by the rounded 1/255 rather than a
+// division (its latency ended every lookup); within an ulp of v / 255, and
+// 255 still gives exactly 1.
 inline glm::vec4 to_vec4(__m128 v) {
   alignas(16) float f[4];
-  _mm_store_ps(f, _mm_div_ps(v, _mm_set1_ps(255.0f)));
+  _mm_store_ps(f, _mm_mul_ps(v, _mm_set1_ps(1.0f / 255.0f)));
   return {f[0], f[1], f[2], f[3]};
 }
 

@@ -30,6 +30,28 @@ TEST(Texture, MipChainAveragesDownToOnePixel) {
   EXPECT_EQ(chain[3].rgba[1], 100);
 }
 
+TEST(Texture, FilteredTexelsAreTheirBytesOver255) {
+  // Filtering works on 0..255 and scales once at the end; every byte value
+  // must still come back as byte / 255 (to an ulp), with 0 and 255 exact,
+  // the same as the nearest filter's table gives.
+  scene::TextureBinding b;
+  b.mipmaps = false;
+  for (int i = 0; i < 256; ++i) {
+    Texture t;
+    auto v = static_cast<uint8_t>(i);
+    t.levels.push_back(level(1, 1, [&](uint32_t, uint32_t) { return glm::u8vec4(v, 255 - v, 0, 255); }));
+    b.linear = true;
+    glm::vec4 c = sample_texture(t, {0.3f, 0.7f}, 0, b);
+    b.linear = false;
+    glm::vec4 n = sample_texture(t, {0.3f, 0.7f}, 0, b);
+    EXPECT_NEAR(c.r, i / 255.0f, 1.2e-7f) << i;
+    EXPECT_NEAR(c.r, n.r, 1.2e-7f) << i;
+    EXPECT_NEAR(c.g, (255 - i) / 255.0f, 1.2e-7f) << i;
+    EXPECT_EQ(c.b, 0.0f);
+    EXPECT_EQ(c.a, 1.0f);
+  }
+}
+
 TEST(Texture, BilinearNearestWrapAndClamp) {
   Texture t;
   // 2x1: black, white.
