@@ -189,9 +189,13 @@ glm::vec3 resolve_camera_sample(const RenderContext& ctx, const Tracer::Ray& ray
   return dst;
 }
 
-void resolve_camera_packet(const RenderContext& ctx, const Tracer::Ray* rays, const Hit* first, int count,
-                           const PixelSampler* samplers, uint32_t sample, glm::vec3* out, RayCounters& counters) {
-  constexpr int kLanes = 16;
+namespace {
+
+constexpr int kLanes = 16;
+
+// resolve_camera_packet for at most kLanes lanes.
+void resolve_lanes(const RenderContext& ctx, const Tracer::Ray* rays, const Hit* first, int count,
+                   const PixelSampler* samplers, uint32_t sample, glm::vec3* out, RayCounters& counters) {
   // Left unconstructed: surface_point and surface_look write every field of
   // the lanes they fill, and only those lanes are read. (Constructing 16 of
   // each zeroed 3 KB per packet.)
@@ -209,8 +213,7 @@ void resolve_camera_packet(const RenderContext& ctx, const Tracer::Ray* rays, co
   const TraceScene& ts = ctx.scene;
   for (int k = 0; k < count; ++k) {
     const Hit& h = first[k];
-    simple[k] = k < kLanes && h.hit && ts.instances[h.instance].overlays.empty() &&
-                !material_of(ts, h.instance).blend;
+    simple[k] = h.hit && ts.instances[h.instance].overlays.empty() && !material_of(ts, h.instance).blend;
   }
   for (int k = 0; k < count; ++k)
     if (simple[k]) surface_point_begin(sp[k], ts, first[k].instance, first[k].prim, first[k].u, first[k].v);
@@ -248,6 +251,14 @@ void resolve_camera_packet(const RenderContext& ctx, const Tracer::Ray* rays, co
   for (int k = 0; k < count; ++k)
     out[k] += simple[k] ? shade(ctx, sp[k], look[k], samplers[k], sample, counters)
                         : resolve_camera_sample(ctx, rays[k], first[k], samplers[k], sample, counters);
+}
+
+}  // namespace
+
+void resolve_camera_packet(const RenderContext& ctx, const Tracer::Ray* rays, const Hit* first, int count,
+                           const PixelSampler* samplers, uint32_t sample, glm::vec3* out, RayCounters& counters) {
+  for (int b = 0; b < count; b += kLanes)
+    resolve_lanes(ctx, rays + b, first + b, std::min(kLanes, count - b), samplers + b, sample, out + b, counters);
 }
 
 }  // namespace lx::trace

@@ -1,0 +1,112 @@
+#include "trace/integrator.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <map>
+
+#include "trace/test_scenes.h"
+
+namespace lx::trace {
+namespace {
+
+using namespace testing;
+
+// The room with what sends lanes down the general path too: a blended pane,
+// a one-sided quad seen from behind (culled), a two-sided textured quad, and
+// a coplanar overlay.
+scene::Scene mixed_scene(MemoryTextures& tex) {
+  scene::Scene s = room_scene(3, 12, 5);
+  std::vector<uint8_t> rgba(16 * 16 * 4);
+  for (size_t i = 0; i < rgba.size(); ++i) rgba[i] = static_cast<uint8_t>((i * 37) % 251);
+  int t = tex.add(s, "checker", 16, 16, rgba);
+  scene::Material textured;
+  textured.two_sided = true;
+  textured.textures[static_cast<size_t>(scene::TextureSlot::Base)].texture = t;
+  scene::Material glass;
+  glass.alpha_mode = scene::AlphaMode::Blend;
+  glass.alpha = 0.4f;
+  scene::Material one_sided;
+  int a = add_mesh(s, quad({-1500, -1200, 50}, {600, 0, 0}, {0, 0, 600}));    // faces -y: seen from its front
+  int b = add_mesh(s, quad({-600, -1300, 50}, {0, 0, 600}, {600, 0, 0}));     // faces +y: seen from behind
+  int c = add_mesh(s, quad({-1000, -500, 2}, {1500, 0, 0}, {0, 1500, 0}));
+  place(s, a, add_material(s, textured));
+  place(s, b, add_material(s, one_sided));
+  place(s, a, add_material(s, glass), glm::translate(glm::mat4(1.0f), {300, -200, 0}));
+  int floor = add_material(s, scene::Material{});
+  place(s, c, floor);
+  place(s, c, add_material(s, textured));
+  s.instances.back().overlay_of = static_cast<int>(s.instances.size()) - 2;
+  return s;
+}
+
+LightSetup lights_for(const TraceScene& ts, const TraceOptions& o) {
+  LightSetup ls;
+  std::vector<LightReach> reach;
+  for (size_t i = 0; i < ts.source.lights.size(); ++i) {
+    const scene::PointLight& l = ts.source.lights[i];
+    ls.emitter_radius.push_back(l.emitter_radius);
+    reach.push_back({static_cast<int>(i), l.position, scene::influence_radius(o.attenuation, l.radius) + l.emitter_radius});
+  }
+  ls.grid = LightGrid(reach);
+  ls.table = LightTable(ts.source.lights, o.attenuation);
+  return ls;
+}
+
+bool same(const glm::vec3& a, const glm::vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// resolve_camera_packet shades the plain lanes of a packet its own way and
+// hands the rest to resolve_camera_sample; every lane must come out as
+// resolve_camera_sample alone gives it, bit for bit.
+TEST(CameraPacket, EveryLaneIsTheSingleSampleResult) {
+  MemoryTextures tex;
+  scene::Scene s = mixed_scene(tex);
+  TraceScene ts(s, tex.decoder());
+  for (Shadows shadows : {Shadows::None, Shadows::Soft}) {
+    TraceOptions o = small(96, 54);
+    o.shadows = shadows;
+    o.light_samples = 2;
+    LightSetup ls = lights_for(ts, o);
+    RenderContext ctx{ts, o, ls};
+    ctx.camera_position = s.camera.position;
+    ctx.sun_direction = glm::normalize(s.environment.sun_direction);
+    ctx.cone_spread = 2.0f * std::tan(glm::radians(s.camera.fov_degrees) * 0.5f) / static_cast<float>(o.height);
+    int lanes = 0, hits = 0;
+    std::map<unsigned, int> by_instance;
+    for (int by = 0; by < o.height; by += 4)
+      for (int bx = 0; bx < o.width; bx += 4) {
+        Tracer::Ray rays[16];
+        Hit hit[16];
+        PixelSampler samplers[16];
+        glm::vec3 packet[16], single[16];
+        for (int k = 0; k < 16; ++k) {
+          int x = bx + k % 4, y = by + k / 4;
+          rays[k] = Tracer::camera_ray(s.camera, o.width, o.height, x + 0.5f, y + 0.5f);
+          samplers[k] = PixelSampler(o.seed, static_cast<uint32_t>(x), static_cast<uint32_t>(y), o.sequence);
+          packet[k] = single[k] = glm::vec3(0.25f);
+        }
+        intersect_packet(ts, rays, 16, hit, ctx.cone_width, ctx.cone_spread);
+        RayCounters a, b;
+        resolve_camera_packet(ctx, rays, hit, 16, samplers, 0, packet, a);
+        for (int k = 0; k < 16; ++k) single[k] += resolve_camera_sample(ctx, rays[k], hit[k], samplers[k], 0, b);
+        for (int k = 0; k < 16; ++k) {
+          ASSERT_TRUE(same(packet[k], single[k])) << "shadows " << shadows_name(shadows) << " pixel " << bx + k % 4 << ","
+                                                  << by + k / 4;
+          hits += hit[k].hit;
+          if (hit[k].hit) ++by_instance[hit[k].instance];
+          ++lanes;
+        }
+        EXPECT_EQ(a.primary, b.primary);
+        EXPECT_EQ(a.shadow, b.shadow);
+      }
+    EXPECT_EQ(lanes, 96 * 56);
+    EXPECT_GT(hits, lanes * 9 / 10);
+    // Both paths were taken: the plain room and blobs, and each special case.
+    const unsigned first_extra = static_cast<unsigned>(s.instances.size()) - 5;
+    EXPECT_GT(by_instance[0], 100);
+    for (unsigned i = first_extra; i < first_extra + 4; ++i) EXPECT_GT(by_instance[i], 10) << "instance " << i;
+  }
+}
+
+}  // namespace
+}  // namespace lx::trace
