@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 
 namespace lx::trace {
 
@@ -24,14 +23,32 @@ glm::vec2 uv_of(const TrianglePoint& tri, int set, glm::vec2* corners) {
   return tri.lerp(uv);
 }
 
-std::optional<glm::vec4> sample_slot(const MaterialInfo& m, scene::TextureSlot slot, const TrianglePoint& tri,
-                                     float area_scale, float footprint) {
-  const Texture* t = m.textures[static_cast<size_t>(slot)];
-  if (!t) return std::nullopt;
+// The corners' UVs as uv_of gives them.
+float lod_from_corners(const glm::vec2* c, const TrianglePoint& tri, float area_scale, const Texture& tex,
+                       float footprint) {
+  glm::vec2 e1 = c[1] - c[0], e2 = c[2] - c[0];
+  const Texture::Level& top = tex.levels.front();
+  float texel_area2 = std::abs(e1.x * e2.y - e1.y * e2.x) * static_cast<float>(top.width) * top.height;
+  float world_area2 = tri.mesh_area2() * area_scale;
+  if (!(texel_area2 > 0.0f) || !(world_area2 > 0.0f) || !(footprint > 0.0f)) return 0.0f;
+  // Texels per world unit times the footprint (Akenine-Moeller et al.,
+  // "Texture Level of Detail Strategies for Real-Time Ray Tracing", 2019).
+  // log2(footprint) + 0.5 log2(texel_area2 / world_area2), with one log2.
+  return 0.5f * std::log2(footprint * footprint * (texel_area2 / world_area2));
+}
+
+bool bound(const MaterialInfo& m, scene::TextureSlot slot) { return m.textures[static_cast<size_t>(slot)] != nullptr; }
+
+// The texture in `slot`, which must be bound, at the point. One fetch of
+// the corners' UVs serves both the lookup and its level of detail.
+glm::vec4 sample_bound(const MaterialInfo& m, scene::TextureSlot slot, const TrianglePoint& tri, float area_scale,
+                       float footprint) {
+  const Texture& t = *m.textures[static_cast<size_t>(slot)];
   const scene::TextureBinding& b = m.material.slot(slot);
-  glm::vec2 uv = uv_of(tri, b.uv_set, nullptr);
-  float lod = b.mipmaps ? texture_lod(tri, area_scale, *t, b.uv_set, footprint) : 0.0f;
-  return sample_texture(*t, uv, lod, b);
+  glm::vec2 c[3];
+  glm::vec2 uv = uv_of(tri, b.uv_set, c);
+  float lod = b.mipmaps ? lod_from_corners(c, tri, area_scale, t, footprint) : 0.0f;
+  return sample_texture(t, uv, lod, b);
 }
 
 }  // namespace
@@ -60,23 +77,16 @@ TrianglePoint triangle_point(const MeshInfo& info, unsigned prim, float u, float
 float texture_lod(const TrianglePoint& tri, float area_scale, const Texture& tex, int uv_set, float footprint) {
   glm::vec2 c[3];
   uv_of(tri, uv_set, c);
-  glm::vec2 e1 = c[1] - c[0], e2 = c[2] - c[0];
-  const Texture::Level& top = tex.levels.front();
-  float texel_area2 = std::abs(e1.x * e2.y - e1.y * e2.x) * static_cast<float>(top.width) * top.height;
-  float world_area2 = tri.mesh_area2() * area_scale;
-  if (!(texel_area2 > 0.0f) || !(world_area2 > 0.0f) || !(footprint > 0.0f)) return 0.0f;
-  // Texels per world unit times the footprint (Akenine-Moeller et al.,
-  // "Texture Level of Detail Strategies for Real-Time Ray Tracing", 2019).
-  // log2(footprint) + 0.5 log2(texel_area2 / world_area2), with one log2.
-  return 0.5f * std::log2(footprint * footprint * (texel_area2 / world_area2));
+  return lod_from_corners(c, tri, area_scale, tex, footprint);
 }
 
 glm::vec4 base_color(const MaterialInfo& m, const TrianglePoint& tri, float area_scale, float footprint,
                      float diffuse_alpha) {
+  using scene::TextureSlot;
   glm::vec4 c(1.0f);
-  if (auto base = sample_slot(m, scene::TextureSlot::Base, tri, area_scale, footprint)) c = *base;
+  if (bound(m, TextureSlot::Base)) c = sample_bound(m, TextureSlot::Base, tri, area_scale, footprint);
   c.a *= diffuse_alpha;
-  if (auto dark = sample_slot(m, scene::TextureSlot::Dark, tri, area_scale, footprint)) c *= *dark;
+  if (bound(m, TextureSlot::Dark)) c *= sample_bound(m, TextureSlot::Dark, tri, area_scale, footprint);
   return c;
 }
 
@@ -185,13 +195,17 @@ void surface_look(SurfaceLook& look, const SurfacePoint& sp) {
   }
   float scale = sp.inst->area_scale;
   look.color = base_color(m, sp.tri, scale, sp.footprint, look.colors.alpha);
-  if (auto detail = sample_slot(m, scene::TextureSlot::Detail, sp.tri, scale, sp.footprint))
-    look.color = glm::vec4(glm::vec3(look.color) * glm::vec3(*detail) * 2.0f, look.color.a);
-  for (scene::TextureSlot d : {scene::TextureSlot::Decal0, scene::TextureSlot::Decal1, scene::TextureSlot::Decal2,
-                               scene::TextureSlot::Decal3})
-    if (auto decal = sample_slot(m, d, sp.tri, scale, sp.footprint))
-      look.color = glm::vec4(glm::mix(glm::vec3(look.color), glm::vec3(*decal), decal->a), look.color.a);
-  if (auto glow = sample_slot(m, scene::TextureSlot::Glow, sp.tri, scale, sp.footprint)) look.glow = glm::vec3(*glow);
+  using scene::TextureSlot;
+  if (bound(m, TextureSlot::Detail)) {
+    glm::vec4 detail = sample_bound(m, TextureSlot::Detail, sp.tri, scale, sp.footprint);
+    look.color = glm::vec4(glm::vec3(look.color) * glm::vec3(detail) * 2.0f, look.color.a);
+  }
+  for (TextureSlot d : {TextureSlot::Decal0, TextureSlot::Decal1, TextureSlot::Decal2, TextureSlot::Decal3})
+    if (bound(m, d)) {
+      glm::vec4 decal = sample_bound(m, d, sp.tri, scale, sp.footprint);
+      look.color = glm::vec4(glm::mix(glm::vec3(look.color), glm::vec3(decal), decal.a), look.color.a);
+    }
+  if (bound(m, TextureSlot::Glow)) look.glow = glm::vec3(sample_bound(m, TextureSlot::Glow, sp.tri, scale, sp.footprint));
 }
 
 }  // namespace lx::trace
