@@ -358,12 +358,6 @@ TraceResult Tracer::render(const scene::Camera& camera, const TraceOptions& o, c
           for (; k < count; ++k) ray[k] = ray_from_frame(frame, camera, W, H, fx[k], fy[k]);
           intersect_packet(ts, ray, count, hit, ctx.cone_width, ctx.cone_spread);
           rays.primary += static_cast<uint64_t>(count);
-          // Start the lanes' triangle fetches before shading the first.
-          for (int k = 0; k < count; ++k)
-            if (hit[k].hit) {
-              const InstanceInfo& in = ts.instances[hit[k].instance];
-              if (in.mesh) __builtin_prefetch(in.mesh->indices.data() + 3 * static_cast<size_t>(hit[k].prim));
-            }
           resolve_camera_packet(ctx, ray, hit, count, samplers, static_cast<uint32_t>(s), acc, rays);
         }
         for (int k = 0; k < count; ++k) {
