@@ -67,15 +67,21 @@ void BM_SampleHallRasterAll(benchmark::State& s) { raster_frame(s, scene::LightM
 void BM_SampleHallRasterPerObject8(benchmark::State& s) { raster_frame(s, scene::LightMode::PerObject, 1.0f); }
 void BM_SampleHallRasterAllAniso8(benchmark::State& s) { raster_frame(s, scene::LightMode::All, 8.0f); }
 
+// One sample per pixel, no shadows or soft shadows with 8 samples per light.
+trace::TraceOptions hall_trace_options(int width, int height, bool soft) {
+  trace::TraceOptions o;
+  o.width = width;
+  o.height = height;
+  o.spp = 1;
+  o.light_samples = 8;
+  o.shadows = soft ? trace::Shadows::Soft : trace::Shadows::None;
+  return o;
+}
+
 void BM_SampleHallTrace(benchmark::State& state) {
   const Hall& h = hall();
   trace::Tracer t(h.scene, tes3::texture_decoder());
-  trace::TraceOptions o;
-  o.width = 320;
-  o.height = 180;
-  o.spp = 1;
-  o.light_samples = 8;
-  o.shadows = state.range(0) ? trace::Shadows::Soft : trace::Shadows::None;
+  trace::TraceOptions o = hall_trace_options(320, 180, state.range(0) != 0);
   uint64_t rays = 0;
   for (auto _ : state) rays += t.render(h.camera, o).stats.rays();
   state.counters["rays/s"] = benchmark::Counter(double(rays), benchmark::Counter::kIsRate);
@@ -87,12 +93,7 @@ void BM_SampleHallTrace(benchmark::State& state) {
 void BM_SampleHallTraceVsEmbree(benchmark::State& state) {
   const Hall& h = hall();
   static trace::Tracer t(h.scene, tes3::texture_decoder());
-  trace::TraceOptions o;
-  o.width = 256;
-  o.height = 144;
-  o.spp = 1;
-  o.light_samples = 8;
-  o.shadows = state.range(0) ? trace::Shadows::Soft : trace::Shadows::None;
+  trace::TraceOptions o = hall_trace_options(256, 144, state.range(0) != 0);
   o.threads = static_cast<int>(state.range(1));
   static const trace::baseline::RaySet primary = trace::baseline::make_rays(t, h.scene, h.camera, o.width, o.height, 0);
   static const trace::baseline::RaySet shadow =

@@ -22,6 +22,7 @@
 #include "trace/sampler.h"
 #include "trace/sphere_light.h"
 #include "trace/trace.h"
+#include "trace/render_context.h"
 #include "trace/trace_scene.h"
 
 namespace lx::trace::baseline {
@@ -34,20 +35,6 @@ struct RaySet {
   std::vector<RTCRay> shadow;
 };
 
-inline RTCRay make_ray(const glm::vec3& o, const glm::vec3& d, float tnear, float tfar) {
-  RTCRay r{};
-  r.org_x = o.x;
-  r.org_y = o.y;
-  r.org_z = o.z;
-  r.dir_x = d.x;
-  r.dir_y = d.y;
-  r.dir_z = d.z;
-  r.tnear = tnear;
-  r.tfar = tfar;
-  r.mask = 0xffffffffu;
-  return r;
-}
-
 inline RaySet make_rays(const Tracer& tracer, const scene::Scene& s, const scene::Camera& camera, int W, int H,
                         int shadow_samples) {
   auto* root = static_cast<RTCScene>(tracer.embree_scene());
@@ -59,7 +46,7 @@ inline RaySet make_rays(const Tracer& tracer, const scene::Scene& s, const scene
     for (int x = 0; x < W; ++x) {
       Tracer::Ray r = Tracer::camera_ray(camera, W, H, x + 0.5f, y + 0.5f);
       RTCRayHit rh{};
-      rh.ray = make_ray(r.origin, r.dir, r.tnear, r.tfar);
+      rh.ray = make_rtc_ray(r.origin, r.dir, r.tnear, r.tfar);
       rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
       rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
       set.primary.push_back(rh);
@@ -83,7 +70,7 @@ inline RaySet make_rays(const Tracer& tracer, const scene::Scene& s, const scene
           SphereSample smp = view.sample(u(static_cast<uint32_t>(j)));
           glm::vec3 d = smp.point - o;
           float len = glm::length(d);
-          set.shadow.push_back(make_ray(o, d / len, 0.0f, len * (1 - 1e-4f)));
+          set.shadow.push_back(make_rtc_ray(o, d / len, 0.0f, len * (1 - 1e-4f)));
         }
       }
     }

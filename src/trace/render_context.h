@@ -51,23 +51,30 @@ struct Hit {
   float u = 0.0f, v = 0.0f, t = 0.0f;
 };
 
+// A ray for rtcIntersect1 / rtcOccluded1: every field set, all mask bits.
+inline RTCRay make_rtc_ray(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar) {
+  RTCRay r;
+  r.org_x = org.x;
+  r.org_y = org.y;
+  r.org_z = org.z;
+  r.dir_x = dir.x;
+  r.dir_y = dir.y;
+  r.dir_z = dir.z;
+  r.tnear = tnear;
+  r.tfar = tfar;
+  r.time = 0.0f;
+  r.mask = 0xffffffffu;
+  r.id = 0;
+  r.flags = 0;
+  return r;
+}
+
 inline Hit intersect(const TraceScene& s, RayKind kind, const glm::vec3& org, const glm::vec3& dir, float tnear,
                      float tfar, float cone_width, float cone_spread) {
   RayContext ctx;
   init_context(ctx, &s, kind, cone_width, cone_spread);
   RTCRayHit rh;
-  rh.ray.org_x = org.x;
-  rh.ray.org_y = org.y;
-  rh.ray.org_z = org.z;
-  rh.ray.dir_x = dir.x;
-  rh.ray.dir_y = dir.y;
-  rh.ray.dir_z = dir.z;
-  rh.ray.tnear = tnear;
-  rh.ray.tfar = tfar;
-  rh.ray.time = 0.0f;
-  rh.ray.mask = 0xffffffffu;
-  rh.ray.id = 0;
-  rh.ray.flags = 0;
+  rh.ray = make_rtc_ray(org, dir, tnear, tfar);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(s.root, &ctx.embree, &rh);
@@ -127,19 +134,7 @@ inline void intersect_packet(const TraceScene& s, const Tracer::Ray* rays, int c
 inline bool occluded(const TraceScene& s, const glm::vec3& org, const glm::vec3& dir, float tfar, float cone_width) {
   RayContext ctx;
   init_context(ctx, &s, RayKind::Shadow, cone_width, 0.0f);
-  RTCRay r;
-  r.org_x = org.x;
-  r.org_y = org.y;
-  r.org_z = org.z;
-  r.dir_x = dir.x;
-  r.dir_y = dir.y;
-  r.dir_z = dir.z;
-  r.tnear = 0.0f;
-  r.tfar = tfar;
-  r.time = 0.0f;
-  r.mask = 0xffffffffu;
-  r.id = 0;
-  r.flags = 0;
+  RTCRay r = make_rtc_ray(org, dir, 0.0f, tfar);
   rtcOccluded1(s.root, &ctx.embree, &r);
   return r.tfar == -std::numeric_limits<float>::infinity();
 }
