@@ -196,19 +196,10 @@ constexpr int kLanes = 16;
 // resolve_camera_packet for at most kLanes lanes.
 void resolve_lanes(const RenderContext& ctx, const Tracer::Ray* rays, const Hit* first, int count,
                    const PixelSampler* samplers, uint32_t sample, glm::vec3* out, RayCounters& counters) {
-  // Left unconstructed: surface_point and surface_look write every field of
-  // the lanes they fill, and only those lanes are read. (Constructing 16 of
-  // each zeroed 3 KB per packet.)
-  union Lanes {
-    Lanes() {}
-    SurfacePoint sp[kLanes];
-  } sps;
-  union Looks {
-    Looks() {}
-    SurfaceLook look[kLanes];
-  } looks;
-  SurfacePoint* sp = sps.sp;
-  SurfaceLook* look = looks.look;
+  // Left uninitialised (surface.h): surface_point and surface_look write
+  // every field of the lanes they fill, and only those lanes are read.
+  SurfacePoint sp[kLanes];
+  SurfaceLook look[kLanes];
   bool simple[kLanes];
   const TraceScene& ts = ctx.scene;
   for (int k = 0; k < count; ++k) {

@@ -46,6 +46,22 @@ class ShadowBatch {
   void flush() {
     if (n_ == 0) return;
     for (int k = 0; k < kWidth; ++k) valid_[k] = k < n_ ? -1 : 0;
+    // Lanes past n_ are masked off, but Embree's SIMD code still reads
+    // them: give them lane 0's ray rather than stale or uninitialised data.
+    for (int k = n_; k < kWidth; ++k) {
+      rays_.org_x[k] = rays_.org_x[0];
+      rays_.org_y[k] = rays_.org_y[0];
+      rays_.org_z[k] = rays_.org_z[0];
+      rays_.dir_x[k] = rays_.dir_x[0];
+      rays_.dir_y[k] = rays_.dir_y[0];
+      rays_.dir_z[k] = rays_.dir_z[0];
+      rays_.tnear[k] = 0.0f;
+      rays_.tfar[k] = rays_.tfar[0];
+      rays_.time[k] = 0.0f;
+      rays_.mask[k] = 0xffffffffu;
+      rays_.id[k] = 0;
+      rays_.flags[k] = 0;
+    }
     RayContext ctx;
     init_context(ctx, &scene_, RayKind::Shadow, width_, 0.0f);
     ctx.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;

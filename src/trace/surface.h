@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 #include <glm/glm.hpp>
 
@@ -25,12 +26,16 @@
 namespace lx::trace {
 
 // One triangle of a mesh and barycentric weights on it.
+// TrianglePoint, SurfacePoint and SurfaceLook have no member initializers:
+// a packet keeps arrays of them unconstructed (zeroing 16 of each cost 3 KB
+// of stores a packet), and triangle_point, surface_point and surface_look
+// write every field.
 struct TrianglePoint {
-  const MeshInfo* info = nullptr;
-  const scene::Mesh* mesh = nullptr;
-  uint32_t i0 = 0, i1 = 0, i2 = 0;
-  float b0 = 1.0f, b1 = 0.0f, b2 = 0.0f;
-  glm::vec3 mesh_normal{0.0f};  // cross(p1 - p0, p2 - p0) in mesh space, as wound
+  const MeshInfo* info;
+  const scene::Mesh* mesh;
+  uint32_t i0, i1, i2;
+  float b0, b1, b2;
+  glm::vec3 mesh_normal;  // cross(p1 - p0, p2 - p0) in mesh space, as wound
 
   // Its length, twice the triangle's area: only texture lookups need it, so
   // it is not paid for at every hit.
@@ -48,19 +53,19 @@ TrianglePoint triangle_point(const MeshInfo& mesh, unsigned prim, float u, float
 void triangle_point(TrianglePoint& out, const MeshInfo& mesh, unsigned prim, float u, float v);
 
 struct SurfacePoint {
-  unsigned instance = 0;
+  unsigned instance;
   TrianglePoint tri;
-  const InstanceInfo* inst = nullptr;
-  const MaterialInfo* material = nullptr;
-  glm::vec3 position{0.0f};
-  glm::vec3 geo_normal{0.0f, 0.0f, 1.0f};  // unit, turned to face the ray's origin
-  glm::vec3 normal{0.0f, 0.0f, 1.0f};      // shading normal, unit: the mesh's (not turned on back faces), else geo_normal
-  bool back_face = false;                  // the ray met the clockwise side
-  bool has_color = false;
-  glm::vec4 vertex_color{1.0f};
+  const InstanceInfo* inst;
+  const MaterialInfo* material;
+  glm::vec3 position;
+  glm::vec3 geo_normal;  // unit, turned to face the ray's origin
+  glm::vec3 normal;      // shading normal, unit: the mesh's (not turned on back faces), else geo_normal
+  bool back_face;        // the ray met the clockwise side
+  bool has_color;
+  glm::vec4 vertex_color;  // 1 without vertex colours
   // Footprint of the ray on the surface: the cone width at the hit over
   // |cos| of the incidence angle (world units).
-  float footprint = 0.0f;
+  float footprint;
 };
 
 SurfacePoint surface_point(const TraceScene& s, unsigned instance, unsigned prim, float u, float v,
@@ -95,9 +100,11 @@ float hit_alpha(const MaterialInfo& m, const TrianglePoint& tri, float area_scal
 
 struct SurfaceLook {
   scene::SurfaceColors colors;
-  glm::vec4 color{1.0f};  // after the dark, detail and decal maps; a = alpha for blending
-  glm::vec3 glow{0.0f};
+  glm::vec4 color;  // after the dark, detail and decal maps; a = alpha for blending
+  glm::vec3 glow;
 };
+static_assert(std::is_trivially_default_constructible_v<SurfacePoint> &&
+              std::is_trivially_default_constructible_v<SurfaceLook>);
 SurfaceLook surface_look(const SurfacePoint& sp);
 void surface_look(SurfaceLook& out, const SurfacePoint& sp);  // in place, as surface_point's
 
