@@ -66,51 +66,6 @@ inline void vstore(float* f, V a) { _mm256_store_ps(f, a); }
 }  // namespace avx
 #pragma GCC pop_options
 
-inline __m128 gather(const float* a, const int* i) { return _mm_setr_ps(a[i[0]], a[i[1]], a[i[2]], a[i[3]]); }
-
-template <scene::Attenuation M>
-glm::vec3 sum_lights(glm::vec3 lit, std::span<const int> list, const glm::vec3& p, const glm::vec3& n,
-                     const glm::vec3& diffuse, const float* X, const float* Y, const float* Z, const float* R,
-                     const float* C, const float* CR, const float* CG, const float* CB) {
-  const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
-  const __m128 px = _mm_set1_ps(p.x), py = _mm_set1_ps(p.y), pz = _mm_set1_ps(p.z);
-  const __m128 nx = _mm_set1_ps(n.x), ny = _mm_set1_ps(n.y), nz = _mm_set1_ps(n.z);
-  const __m128 kx = _mm_set1_ps(diffuse.x), ky = _mm_set1_ps(diffuse.y), kz = _mm_set1_ps(diffuse.z);
-  __m128 acc = _mm_setr_ps(lit.x, lit.y, lit.z, 0.0f);
-  for (size_t b = 0; b < list.size(); b += 4) {
-    const size_t m = std::min<size_t>(4, list.size() - b);
-    // A short last block repeats its last light; those lanes are not added.
-    int idx[4];
-    for (size_t k = 0; k < 4; ++k) idx[k] = list[b + std::min(k, m - 1)];
-    __m128 dx = _mm_sub_ps(gather(X, idx), px), dy = _mm_sub_ps(gather(Y, idx), py), dz = _mm_sub_ps(gather(Z, idx), pz);
-    // d = length(to): glm's dot adds x, then y, then z.
-    __m128 d = _mm_sqrt_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz)));
-    __m128 dd = _mm_max_ps(d, one);  // max(d, kMinLightDistance)
-    __m128 cut = gather(C, idx);
-    __m128 att = sse::attenuate<M>(gather(R, idx), cut, dd);
-    __m128 c = _mm_div_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, dx), _mm_mul_ps(ny, dy)), _mm_mul_ps(nz, dz)), d);
-    __m128 positive = _mm_cmpgt_ps(d, zero);
-    __m128 ndotl = _mm_or_ps(_mm_and_ps(positive, _mm_max_ps(c, zero)), _mm_andnot_ps(positive, one));
-    __m128 s = _mm_mul_ps(att, ndotl);
-    // attenuation's cut (d >= cut gives 0), and light_term's att <= 0.
-    __m128 on = _mm_and_ps(_mm_cmplt_ps(dd, cut), _mm_cmpgt_ps(att, zero));
-    __m128 tr = _mm_and_ps(on, _mm_mul_ps(_mm_mul_ps(s, gather(CR, idx)), kx));
-    __m128 tg = _mm_and_ps(on, _mm_mul_ps(_mm_mul_ps(s, gather(CG, idx)), ky));
-    __m128 tb = _mm_and_ps(on, _mm_mul_ps(_mm_mul_ps(s, gather(CB, idx)), kz));
-    // One light's (r, g, b, 0) per register, added in list order.
-    __m128 t3 = zero;
-    _MM_TRANSPOSE4_PS(tr, tg, tb, t3);
-    acc = _mm_add_ps(acc, tr);
-    if (m > 1) acc = _mm_add_ps(acc, tg);
-    if (m > 2) acc = _mm_add_ps(acc, tb);
-    if (m > 3) acc = _mm_add_ps(acc, t3);
-  }
-  alignas(16) float out[4];
-  _mm_store_ps(out, acc);
-  return {out[0], out[1], out[2]};
-}
-
-
 }  // namespace
 
 int LightTable::lane_width() {
@@ -151,15 +106,19 @@ glm::vec3 LightTable::sum(glm::vec3 lit, std::span<const int> list, const glm::v
                           const glm::vec3& diffuse) const {
   // A black (or unlit) surface gets +-0 from every light: nothing to add.
   if (list.empty() || (diffuse.x == 0.0f && diffuse.y == 0.0f && diffuse.z == 0.0f)) return lit;
-  auto run = [&](auto fn) {
-    return fn(lit, list, p, n, diffuse, x_.data(), y_.data(), z_.data(), radius_.data(), cut_.data(), r_.data(),
-              g_.data(), b_.data());
-  };
-  switch (mode_) {
-    case scene::Attenuation::Vanilla: return run(sum_lights<scene::Attenuation::Vanilla>);
-    case scene::Attenuation::OpenMW: return run(sum_lights<scene::Attenuation::OpenMW>);
-    case scene::Attenuation::Physical: return run(sum_lights<scene::Attenuation::Physical>);
+  // One point in all four lanes of the lane kernel: the same operations, so
+  // the same bits, as one lane of a packet. This path serves the lanes a
+  // packet cannot take (layers, overlays, culled faces) and bounce
+  // vertices, so the three idle lanes cost little overall.
+  glm::vec3 spare[3] = {lit, lit, lit};
+  Lanes q;
+  for (int j = 0; j < 4; ++j) {
+    q.p[j] = &p;
+    q.n[j] = &n;
+    q.diffuse[j] = &diffuse;
+    q.lit[j] = j == 0 ? &lit : &spare[j - 1];
   }
+  sum_lanes(q, list, 4);
   return lit;
 }
 

@@ -1,11 +1,10 @@
-// The unshadowed sum over a light list, lit + sum_i light_term_i, four
-// lights at a time. lighting.h's light_term is the definition; this is the
-// same sequence of float operations on each lane, over the lights'
-// constants kept in arrays, so that the compiler can evaluate a block of
-// lights with SIMD instructions. The terms are then added to lit one at a
-// time in list order, so the result is bit for bit the scalar sum
-// (light_sum_test.cpp holds it to that). The ray tracer's primary rays
-// spent more time in this loop than anywhere else of their own.
+// The unshadowed sum over a light list, lit + sum_i light_term_i, for
+// several points at once. lighting.h's light_term is the definition; the
+// kernel (light_sum_lanes.inc) does the same sequence of float operations on
+// each lane, SSE or AVX, one light per step in list order, so each point's
+// result is bit for bit the scalar sum (light_sum_test.cpp holds it to
+// that). The ray tracer's primary rays spent more time in this loop than
+// anywhere else of their own.
 #pragma once
 
 #include <span>

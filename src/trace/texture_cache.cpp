@@ -15,19 +15,6 @@ namespace lx::trace {
 
 namespace {
 
-struct ByteToFloat {
-  float v[256];
-  ByteToFloat() {
-    for (int i = 0; i < 256; ++i) v[i] = static_cast<float>(i) / 255.0f;
-  }
-};
-const ByteToFloat kToFloat;
-
-inline glm::vec4 texel(const Texture::Level& l, uint32_t x, uint32_t y) {
-  const uint8_t* p = l.rgba.data() + (static_cast<size_t>(y) * l.width + x) * 4;
-  return {kToFloat.v[p[0]], kToFloat.v[p[1]], kToFloat.v[p[2]], kToFloat.v[p[3]]};
-}
-
 inline uint32_t wrap(int64_t i, uint32_t n, bool repeat) {
   if (repeat) {
     // After reduce(), texel indices lie within one period of [0, n): no
@@ -50,17 +37,12 @@ inline float reduce(float u, bool repeat) {
   return std::clamp(u, -1.0f, 2.0f);
 }
 
-glm::vec4 nearest(const Texture::Level& l, glm::vec2 uv, const scene::TextureBinding& b) {
-  auto x = static_cast<int64_t>(std::floor(uv.x * l.width));
-  auto y = static_cast<int64_t>(std::floor(uv.y * l.height));
-  return texel(l, wrap(x, l.width, b.wrap_s), wrap(y, l.height, b.wrap_t));
-}
-
 // Bilinear and trilinear filtering in one SSE register per RGBA value (a
 // glm::vec4 crosses calls in two registers and went through the stack at
 // every step), on texel values 0..255: the bytes widen to floats in three
 // instructions, and one scaling by 1/255 at the end of a lookup replaces a
-// table load per channel and texel. lerp4 is glm::mix's a * (1 - t) + b * t.
+// table load per channel and texel; the nearest filter reads texels the same
+// way. lerp4 is glm::mix's a * (1 - t) + b * t.
 inline __m128 texel4(const Texture::Level& l, uint32_t x, uint32_t y) {
   const uint8_t* p = l.rgba.data() + (static_cast<size_t>(y) * l.width + x) * 4;
   int32_t word;
@@ -93,6 +75,12 @@ inline __m128 bilinear(const Texture::Level& l, glm::vec2 uv, const scene::Textu
   __m128 top = lerp4(texel4(l, xa, ya), texel4(l, xb, ya), fx);
   __m128 bottom = lerp4(texel4(l, xa, yb), texel4(l, xb, yb), fx);
   return lerp4(top, bottom, fy);
+}
+
+glm::vec4 nearest(const Texture::Level& l, glm::vec2 uv, const scene::TextureBinding& b) {
+  auto x = static_cast<int64_t>(std::floor(uv.x * l.width));
+  auto y = static_cast<int64_t>(std::floor(uv.y * l.height));
+  return to_vec4(texel4(l, wrap(x, l.width, b.wrap_s), wrap(y, l.height, b.wrap_t)));
 }
 
 void check_level(const scene::TextureLevel& l, size_t i, uint32_t want_w, uint32_t want_h) {

@@ -33,7 +33,7 @@ TEST(Texture, MipChainAveragesDownToOnePixel) {
 TEST(Texture, FilteredTexelsAreTheirBytesOver255) {
   // Filtering works on 0..255 and scales once at the end; every byte value
   // must still come back as byte / 255 (to an ulp), with 0 and 255 exact,
-  // the same as the nearest filter's table gives.
+  // through both filters.
   scene::TextureBinding b;
   b.mipmaps = false;
   for (int i = 0; i < 256; ++i) {

@@ -109,6 +109,18 @@ LightSetup setup_lights(const TraceScene& ts, const TraceOptions& o, const scene
   return ls;
 }
 
+// One pixel from its sum of `n` samples: the mean and alpha 1, as floats
+// and as bytes.
+inline void finish_pixel(const glm::vec3& sum, float n, float* color, uint8_t* bytes) {
+  glm::vec3 c = n == 1.0f ? sum : sum / n;
+  for (int k = 0; k < 3; ++k) {
+    color[k] = c[k];
+    bytes[k] = scene::to_byte(c[k]);
+  }
+  color[3] = 1.0f;
+  bytes[3] = 255;
+}
+
 // The image from per-pixel sums (RGB, and a spare fourth float): the sums
 // divided by the sample count, alpha 1, and the bytes.
 void finish(FloatImage& sums, int samples, TraceResult& r) {
@@ -117,15 +129,8 @@ void finish(FloatImage& sums, int samples, TraceResult& r) {
   if (&r.color != &sums) r.color.rgba.resize(sums.rgba.size());
   r.rgba8.resize(sums.rgba.size());
   float n = static_cast<float>(std::max(samples, 1));
-  for (size_t i = 0; i < sums.rgba.size(); i += 4) {
-    for (int k = 0; k < 3; ++k) {
-      float c = sums.rgba[i + k] / n;
-      r.color.rgba[i + k] = c;
-      r.rgba8[i + k] = scene::to_byte(c);
-    }
-    r.color.rgba[i + 3] = 1.0f;
-    r.rgba8[i + 3] = 255;
-  }
+  for (size_t i = 0; i < sums.rgba.size(); i += 4)
+    finish_pixel(glm::vec3(sums.rgba[i], sums.rgba[i + 1], sums.rgba[i + 2]), n, &r.color.rgba[i], &r.rgba8[i]);
 }
 
 }  // namespace
@@ -365,14 +370,7 @@ TraceResult Tracer::render(const scene::Camera& camera, const TraceOptions& o, c
           if (!progressive) {
             // One pass holds every sample: the tile's pixels are final, and
             // are finished here, in parallel and while they are in cache.
-            glm::vec3 c = o.spp == 1 ? acc[k] : acc[k] / spp;
-            uint8_t* b = r.rgba8.data() + (px - sum.rgba.data());
-            for (int i = 0; i < 3; ++i) {
-              px[i] = c[i];
-              b[i] = scene::to_byte(c[i]);
-            }
-            px[3] = 1.0f;
-            b[3] = 255;
+            finish_pixel(acc[k], spp, px, r.rgba8.data() + (px - sum.rgba.data()));
             continue;
           }
           px[0] = acc[k].x;
