@@ -41,8 +41,16 @@ World World::merge(std::vector<esm::Plugin> plugins) {
       int found = -1;
       for (size_t g = 0; g < f; ++g)
         if (iequals(base_name(ps[g].name()), m.name)) found = static_cast<int>(g);
-      if (found < 0)
+      if (found < 0) {
         w.warnings_.push_back(fmt::format("{}: master '{}' is not loaded before it", ps[f].name(), printable(m.name)));
+        w.missing_masters_.emplace_back(ps[f].name(), m.name);
+      }
+      // The game warns when a master's size differs from the one the plugin
+      // was saved against (it may have changed under it); OpenMW loads it
+      // all the same. So do we, with a warning.
+      else if (m.size != 0 && m.size != ps[found].bytes().size())
+        w.warnings_.push_back(fmt::format("{}: master '{}' was {} bytes when this plugin was saved; the loaded file is {}",
+                                          ps[f].name(), printable(m.name), m.size, ps[found].bytes().size()));
       map.push_back(found);
     }
     w.master_map_.push_back(std::move(map));
@@ -75,10 +83,15 @@ World World::load(const vfs::Vfs& vfs, CodePage encoding) {
 }
 
 RefKey World::ref_key(size_t file, const esm::RefNum& n) {
+  // As OpenMW's adjustRefNum (components/esm3/cellref.cpp): a master number
+  // within the file's MAST list names the file that created the reference;
+  // 0, or one past the list (a faulty editor), means this file made it.
   const auto& masters = master_map_[file];
   if (n.is_local(masters.size())) return {static_cast<uint32_t>(file), n.index};
   int m = masters[n.master - 1];
-  if (m < 0) return {static_cast<uint32_t>(file), n.index};  // master missing: warned at load
+  // A master that is not loaded: the reference is kept (warned at load) under
+  // a key of its own, so that it never collides with this file's references.
+  if (m < 0) return {RefKey::missing_master(file, n.master), n.index};
   return {static_cast<uint32_t>(m), n.index};
 }
 
@@ -137,47 +150,56 @@ void World::merge_records(size_t file) {
   }
 }
 
+// References merge per cell, as OpenMW's CellStore::loadRefs
+// (apps/openmw/mwworld/cellstore.cpp) reads them: every file's block of this
+// cell in load order, a reference replacing or deleting the one with the same
+// (content file, RefNum) in the same cell only. Editors number references per
+// cell (OpenMW-CS does), so one RefNum may stand in several cells and must not
+// join them. Only an MVRF takes a reference into another cell:
+// Store<Cell>::handleMovedCellRefs (apps/openmw/mwworld/store.cpp) leases it to
+// the destination, whose leased references load after its own and win over
+// them, and the source cell skips every later block of that RefNum.
 void World::merge_cell(size_t file, const esm::RecordView& r) {
   const esm::Plugin& p = (*plugins_)[file];
   esm::Cell cell = p.load<esm::Cell>(r);
   CellKey key = key_of(cell);
   if (cell.deleted) {
-    auto it = cells_.find(key);
-    if (it != cells_.end()) {
-      for (const auto& [k, ref] : it->second.refs) ref_cell_.erase(k);
-      cells_.erase(it);
-    }
+    cells_.erase(key);
     return;
   }
-  MergedCell& mc = cell_for(key);
   std::vector<esm::CellRef> refs = std::move(cell.refs);
   cell.refs.clear();
-  mc.header = std::move(cell);
-  mc.header_file = file;
-
+  {
+    MergedCell& mc = cell_for(key);
+    mc.header = std::move(cell);
+    mc.header_file = file;
+  }
   for (esm::CellRef& ref : refs) {
     RefKey k = ref_key(file, ref.ref_num);
-    // Where the reference lives now: its destination when this block moves
-    // it, else wherever an earlier move put it, else this cell.
-    CellKey target = key;
     if (ref.moved) {
-      target = ref.moved->interior ? CellKey{true, to_lower(ref.moved->cell), {0, 0}}
-                                   : CellKey{false, {}, {ref.moved->grid_x, ref.moved->grid_y}};
-    } else if (auto at = ref_cell_.find(k); at != ref_cell_.end()) {
-      target = at->second;
+      CellKey to = ref.moved->interior ? CellKey{true, to_lower(ref.moved->cell), {0, 0}}
+                                       : CellKey{false, {}, {ref.moved->grid_x, ref.moved->grid_y}};
+      if (to == key) {  // a move into its own cell is an ordinary block
+        ref.moved.reset();
+      } else {
+        MergedCell& from = cells_.at(key);
+        from.moved_away.insert(k);
+        from.refs.erase(k);
+        MergedCell& dest = cell_for(to);
+        dest.leased.insert(k);
+        if (ref.deleted)
+          dest.refs.erase(k);
+        else
+          dest.refs[k] = MergedRef{std::move(ref), file, k};
+        continue;
+      }
     }
-    if (auto at = ref_cell_.find(k); at != ref_cell_.end() && !(at->second == target)) {
-      if (auto old = cells_.find(at->second); old != cells_.end()) old->second.refs.erase(k);
-      ref_cell_.erase(at);
-    }
-    if (ref.deleted) {
-      if (auto c = cells_.find(target); c != cells_.end()) c->second.refs.erase(k);
-      ref_cell_.erase(k);
-      continue;
-    }
-    MergedCell& dest = cell_for(target);
-    dest.refs[k] = MergedRef{std::move(ref), file, k};
-    ref_cell_[k] = target;
+    MergedCell& mc = cells_.at(key);
+    if (mc.moved_away.count(k) || mc.leased.count(k)) continue;
+    if (ref.deleted)
+      mc.refs.erase(k);
+    else
+      mc.refs[k] = MergedRef{std::move(ref), file, k};
   }
 }
 

@@ -3,10 +3,11 @@
 //   - a later record of the same type and ID replaces the earlier one; a
 //     record with DELE removes it;
 //   - CELL records merge: the header from the latest file, references from
-//     every file, keyed by RefNum with each file's master index mapped
-//     through that file's own MAST list to a load-order position; a later
-//     block with the same RefNum replaces the earlier or, with DELE, removes
-//     it; MVRF moves a reference to its destination cell (a later move wins);
+//     every file, keyed per cell by RefNum with each file's master index
+//     mapped through that file's own MAST list to a load-order position; a
+//     later block with the same key in the same cell replaces the earlier or,
+//     with DELE, removes it; only MVRF takes a reference into another cell
+//     (OpenMW's CellStore rules: see merge_cell);
 //   - LAND is replaced whole per grid, and keeps the file that defined it so
 //     that its VTEX indices resolve against that file's LTEX records.
 //
@@ -18,6 +19,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -40,6 +42,14 @@ struct RefKey {
   uint32_t file = 0;
   uint32_t index = 0;
   auto operator<=>(const RefKey&) const = default;
+
+  // `file` for a reference whose creating master is not loaded: above every
+  // load-order position, one value per (file that names it, MAST number).
+  static constexpr uint32_t kMissingMaster = 0x80000000u;
+  static constexpr uint32_t missing_master(size_t file, uint8_t master) {
+    return kMissingMaster | static_cast<uint32_t>(file << 8) | master;
+  }
+  bool from_missing_master() const { return file & kMissingMaster; }
 };
 
 struct MergedRef {
@@ -52,6 +62,10 @@ struct MergedCell {
   esm::Cell header;  // from the latest file; its refs vector is left empty
   size_t header_file = 0;
   std::map<RefKey, MergedRef> refs;  // ordered, so that builds are deterministic
+  // MVRF bookkeeping: references this cell's blocks moved elsewhere (later
+  // blocks of them here are ignored), and references moved in (they win
+  // over this cell's own blocks with the same key).
+  std::set<RefKey> moved_away, leased;
 
   bool interior() const { return header.interior(); }
   // Interiors: their name. Exteriors: "name (x,y)", or "region (x,y)", or "(x,y)".
@@ -100,6 +114,8 @@ class World {
 
   const std::vector<std::string>& warnings() const { return warnings_; }
   const std::vector<std::string>& errors() const { return errors_; }
+  // (plugin, master) for every MAST entry that names no file loaded before it.
+  const std::vector<std::pair<std::string, std::string>>& missing_masters() const { return missing_masters_; }
 
  private:
   World() = default;
@@ -123,11 +139,11 @@ class World {
   std::unordered_map<std::string, Found> records_;  // "TYPE:lowerid"
   std::unordered_map<std::string, Found> objects_;  // "lowerid" over placeable types
   std::map<CellKey, MergedCell> cells_;
-  std::map<RefKey, CellKey> ref_cell_;  // where each live reference is now
   std::map<Grid, MergedLand> lands_;
   std::vector<std::unordered_map<uint32_t, std::string>> ltex_;  // per file: INTV -> DATA
   std::vector<std::string> warnings_;
   std::vector<std::string> errors_;
+  std::vector<std::pair<std::string, std::string>> missing_masters_;
 };
 
 }  // namespace lx::tes3

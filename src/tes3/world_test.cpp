@@ -136,6 +136,129 @@ TEST(World, MissingMasterIsAWarningNotAnError) {
   EXPECT_EQ(w.interior("room")->refs.size(), 1u);
 }
 
+// OpenMW-CS numbers references per cell: the same RefNum in two cells is two
+// references, and a patch that edits one leaves the other alone
+// (apps/openmw/mwworld/cellstore.cpp keys references per cell).
+TEST(World, RefNumReusedInTwoCellsStaysInBoth) {
+  std::vector<esm::Plugin> ps;
+  ps.push_back(build("Game.omwgame", {}, [](esm::PluginWriter& w) {
+    w.add(stat("crate", "o\\crate.nif"));
+    esm::Cell a = interior("Cellar");
+    a.refs = {ref(0, 1, "crate", 1), ref(0, 2, "crate", 2)};
+    w.add(a);
+    esm::Cell b = interior("Attic");
+    b.refs = {ref(0, 1, "crate", 10), ref(0, 2, "crate", 20), ref(0, 3, "crate", 30)};
+    w.add(b);
+    esm::Cell e = exterior(0, 0);
+    e.refs = {ref(0, 1, "crate", 100)};
+    w.add(e);
+  }));
+  ps.push_back(build("Patch.omwaddon", {{"Game.omwgame", 0}}, [](esm::PluginWriter& w) {
+    esm::Cell a = interior("Cellar");
+    a.refs = {ref(1, 1, "crate", 5)};  // edits the cellar's 1 only
+    w.add(a);
+  }));
+  World w = World::merge(std::move(ps));
+  const MergedCell* cellar = w.interior("cellar");
+  const MergedCell* attic = w.interior("attic");
+  const MergedCell* ext = w.exterior(0, 0);
+  ASSERT_TRUE(cellar && attic && ext);
+  ASSERT_EQ(cellar->refs.size(), 2u);
+  ASSERT_EQ(attic->refs.size(), 3u);
+  ASSERT_EQ(ext->refs.size(), 1u);
+  EXPECT_FLOAT_EQ(cellar->refs.at({0, 1}).ref.pos.pos[0], 5);
+  EXPECT_EQ(cellar->refs.at({0, 1}).file, 1u);
+  EXPECT_FLOAT_EQ(attic->refs.at({0, 1}).ref.pos.pos[0], 10);
+  EXPECT_FLOAT_EQ(ext->refs.at({0, 1}).ref.pos.pos[0], 100);
+}
+
+// A delete in a patch removes the master's reference from that cell only.
+TEST(World, DeleteInAPatchRemovesFromItsCellOnly) {
+  std::vector<esm::Plugin> ps;
+  ps.push_back(build("Base.esm", {}, [](esm::PluginWriter& w) {
+    w.add(stat("crate", "o\\crate.nif"));
+    esm::Cell a = interior("A");
+    a.refs = {ref(0, 7, "crate", 1)};
+    w.add(a);
+    esm::Cell b = interior("B");
+    b.refs = {ref(0, 7, "crate", 2)};
+    w.add(b);
+  }));
+  ps.push_back(build("Patch.esp", {{"Base.esm", 0}}, [](esm::PluginWriter& w) {
+    esm::Cell b = interior("B");
+    esm::CellRef gone = ref(1, 7, "crate", 2);
+    gone.deleted = true;
+    b.refs = {gone};
+    w.add(b);
+  }));
+  World w = World::merge(std::move(ps));
+  EXPECT_EQ(w.interior("a")->refs.size(), 1u);
+  EXPECT_TRUE(w.interior("b")->refs.empty());
+}
+
+// After an MVRF, the reference lives in its destination: a later plain block
+// of it in the source cell is ignored (OpenMW skips refs in the cell's moved
+// list), and its leased copy wins over a destination block with the same key.
+TEST(World, MoveThenLaterEditsFollowOpenMw) {
+  std::vector<esm::Plugin> ps;
+  ps.push_back(build("Base.esm", {}, [](esm::PluginWriter& w) {
+    w.add(stat("crate", "o\\crate.nif"));
+    esm::Cell from = exterior(0, 0);
+    from.refs = {ref(0, 4, "crate", 100), ref(0, 5, "crate", 101)};
+    w.add(from);
+    esm::Cell to = exterior(1, 0);
+    to.refs = {ref(0, 9, "crate", 8200)};
+    w.add(to);
+  }));
+  ps.push_back(build("Mover.esp", {{"Base.esm", 0}}, [](esm::PluginWriter& w) {
+    esm::Cell from = exterior(0, 0);
+    esm::CellRef mv = ref(1, 4, "crate", 9000);
+    mv.moved = esm::MoveTarget{false, 1, 0, {}};
+    from.refs = {mv};
+    w.add(from);
+  }));
+  ps.push_back(build("Late.esp", {{"Base.esm", 0}}, [](esm::PluginWriter& w) {
+    esm::Cell from = exterior(0, 0);
+    from.refs = {ref(1, 4, "crate", 55), ref(1, 5, "crate", 66)};  // 4 has moved away: ignored
+    w.add(from);
+    esm::Cell to = exterior(1, 0);
+    to.refs = {ref(1, 4, "crate", 7)};  // the leased reference wins over this
+    w.add(to);
+  }));
+  World w = World::merge(std::move(ps));
+  const MergedCell* from = w.exterior(0, 0);
+  const MergedCell* to = w.exterior(1, 0);
+  ASSERT_TRUE(from && to);
+  ASSERT_EQ(from->refs.size(), 1u);
+  EXPECT_FLOAT_EQ(from->refs.at({0, 5}).ref.pos.pos[0], 66);
+  ASSERT_EQ(to->refs.size(), 2u);
+  EXPECT_FLOAT_EQ(to->refs.at({0, 4}).ref.pos.pos[0], 9000);
+  EXPECT_EQ(to->refs.at({0, 4}).file, 1u);
+  EXPECT_FLOAT_EQ(to->refs.at({0, 9}).ref.pos.pos[0], 8200);
+}
+
+// Real mods name Morrowind.esm, which is never here: its edited references
+// are kept (with a warning for the master) and never collide with the
+// plugin's own references of the same index.
+TEST(World, MissingMasterReferencesKeepTheirOwnKeys) {
+  std::vector<esm::Plugin> ps;
+  ps.push_back(build("Mod.esp", {{"Morrowind.esm", 0}}, [](esm::PluginWriter& w) {
+    w.add(stat("crate", "o\\crate.nif"));
+    esm::Cell c = interior("Room");
+    c.refs = {ref(1, 7, "crate", 1), ref(0, 7, "crate", 2)};
+    w.add(c);
+  }));
+  World w = World::merge(std::move(ps));
+  ASSERT_EQ(w.warnings().size(), 1u);
+  const MergedCell* room = w.interior("room");
+  ASSERT_NE(room, nullptr);
+  ASSERT_EQ(room->refs.size(), 2u);
+  EXPECT_FLOAT_EQ(room->refs.at({0, 7}).ref.pos.pos[0], 2);
+  const MergedRef& vanilla = room->refs.at({RefKey::missing_master(0, 1), 7});
+  EXPECT_TRUE(vanilla.key.from_missing_master());
+  EXPECT_FLOAT_EQ(vanilla.ref.pos.pos[0], 1);
+}
+
 TEST(World, CellsListInteriorsFirst) {
   World w = sample_world();
   auto cells = w.cells();
