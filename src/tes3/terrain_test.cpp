@@ -32,7 +32,7 @@ class TwoCells : public ::testing::Test {
       esm::Land land;
       land.grid_x = cx;
       land.grid_y = 0;
-      land.flags = esm::land_flags::kTextures;
+      land.flags = 0;  // as OpenMW-CS writes it: the VTEX below is used all the same
       land.textures.emplace();
       for (int ty = 0; ty < 16; ++ty)
         for (int tx = 0; tx < 16; ++tx) {
@@ -123,6 +123,41 @@ TEST_F(TwoCells, TheSeamBetweenCellsBlendsTheSameFromBothSides) {
   EXPECT_NEAR(r["b"], 0.5f, 1e-5f);
   // Past the seam, cell (1,0) is plain 'b'.
   EXPECT_NEAR(weights(right, 1, 10)["b"], 1.0f, 1e-5f);
+}
+
+// OpenMW-CS's LAND: DATA = 0, VHGT and VNML present. The heights are used
+// (OpenMW decides by presence), not the flat default height.
+TEST(Terrain, HeightsWithDataFlagsZeroAreUsed) {
+  test::TempDir dir;
+  std::filesystem::create_directories(dir.path() / "Data");
+  esm::PluginWriter w(esm::Header{});
+  esm::Land land;
+  land.grid_x = 2;
+  land.grid_y = -1;
+  land.flags = 0;
+  std::array<float, esm::kLandVertices> world;
+  for (size_t i = 0; i < esm::kLandVertices; ++i) world[i] = 256.0f + static_cast<float>(i % 65) * 8.0f;
+  land.heights = esm::LandHeights::encode(world);
+  land.normals.assign(esm::kLandVertices * 3, 0);
+  for (size_t i = 0; i < esm::kLandVertices; ++i) land.normals[i * 3 + 2] = 127;
+  w.add(land);
+  write_file(dir.path() / "Data/cs.esp", w.finish());
+  vfs::Config cfg;
+  cfg.data_dirs = {dir.path() / "Data"};
+  cfg.content = {"cs.esp"};
+  vfs::Vfs vfs(cfg);
+  World wd = World::load(vfs);
+  ModelLibrary lib(vfs);
+  scene::Scene s;
+  SceneModels models(s, lib, vfs);
+  TerrainStats st = add_terrain(wd, 2, -1, models, s);
+  ASSERT_GE(st.meshes, 1u);
+  const scene::Mesh& m = s.meshes[s.instances[0].mesh];
+  ASSERT_EQ(m.positions.size(), esm::kLandVertices);
+  EXPECT_FLOAT_EQ(m.positions[0].z, 256.0f);
+  EXPECT_FLOAT_EQ(m.positions[64].z, 256.0f + 64 * 8.0f);
+  EXPECT_FLOAT_EQ(m.positions[0].x, 2 * esm::kLandCellSize);
+  EXPECT_FLOAT_EQ(m.positions[0].y, -1 * esm::kLandCellSize);
 }
 
 }  // namespace

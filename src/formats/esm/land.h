@@ -23,7 +23,8 @@ constexpr float kLandHeightScale = 8.0f;              // world units per height 
 constexpr float kLandCellSize = 8192.0f;              // world units per cell side
 constexpr float kLandDefaultHeight = -2048.0f;        // terrain height where no LAND exists
 
-// LAND DATA flags: a clear bit means the matching field is to be ignored.
+// LAND DATA flags as the Construction Set writes them. Readers go by which
+// subrecords are present instead (see Land::heights_valid).
 namespace land_flags {
 constexpr uint32_t kHeights = 0x1;   // VNML, VHGT and WNAM are valid
 constexpr uint32_t kColors = 0x2;    // VCLR is valid
@@ -71,10 +72,14 @@ struct Land {
   // whose INTV is v - 1 in the same plugin.
   std::optional<std::array<uint16_t, kLandTextures>> textures;
 
-  // The fields the flags say to use.
-  bool heights_valid() const { return heights && (flags & land_flags::kHeights); }
-  bool colors_valid() const { return colors.size() == kLandVertices * 3 && (flags & land_flags::kColors); }
-  bool textures_valid() const { return textures && (flags & land_flags::kTextures); }
+  // The fields to use: those present, whatever DATA says. OpenMW's
+  // Land::load (components/esm3/loadland.cpp) sets its data types from the
+  // subrecords it finds and keeps DATA only to write it back, and files from
+  // OpenMW-CS carry DATA = 0 with every subrecord present. `flags` is kept
+  // for the same reason here: so that save() reproduces the record.
+  bool heights_valid() const { return heights.has_value(); }
+  bool colors_valid() const { return colors.size() == kLandVertices * 3; }
+  bool textures_valid() const { return textures.has_value(); }
 
   // Throws FormatError when a known field is shorter than its fixed size.
   static Land load(const RecordView& r);

@@ -151,13 +151,16 @@ TEST(EsmLand, RealTerrainValues) {
   EXPECT_EQ(l.heights->decode()[0], -2048.0f);
   EXPECT_FALSE(find_land(p, 0, 0));
 
-  // template.omwgame's LAND carries every field but DATA says none is valid.
+  // template.omwgame (OpenMW-CS) carries every field with DATA = 0: as in
+  // OpenMW, what is present is used.
   Plugin t = Plugin::open(root / "esm/openmw_example_suite/template.omwgame");
   Land tl = t.load<Land>(*find_land(t, 0, 0));
   EXPECT_EQ(tl.flags, 0u);
   EXPECT_TRUE(tl.heights);
-  EXPECT_FALSE(tl.heights_valid());
-  EXPECT_FALSE(tl.textures_valid());
+  EXPECT_TRUE(tl.heights_valid());
+  EXPECT_TRUE(tl.colors_valid());
+  EXPECT_TRUE(tl.textures_valid());
+  EXPECT_EQ(tl.normals.size(), kLandVertices * 3);
   EXPECT_EQ(tl.heights->offset, std::bit_cast<float>(0xC2EE0000u));
 }
 
@@ -193,6 +196,44 @@ TEST(EsmLand, BuiltLandRoundTripsAndShortFieldsFail) {
     EXPECT_NE(std::string(e.what()).find("LAND at 0x0: subrecord VHGT"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("VHGT: needs 4229 bytes, 100 remain"), std::string::npos) << e.what();
   }
+}
+
+// OpenMW-CS writes DATA = 0 beside a full set of subrecords; the
+// Construction Set may set flags for subrecords it then leaves out. Either
+// way the subrecords decide, and DATA survives a rewrite.
+TEST(EsmLand, PresentSubrecordsAreUsedWhateverDataSays) {
+  Land full;
+  full.flags = 0;
+  std::array<float, kLandVertices> world;
+  for (size_t i = 0; i < kLandVertices; ++i) world[i] = static_cast<float>((i / 65) * 16);
+  full.heights = LandHeights::encode(world);
+  full.normals.assign(kLandVertices * 3, 0);
+  full.world_map.assign(81, 1);
+  full.colors.assign(kLandVertices * 3, 200);
+  std::array<uint16_t, kLandTextures> tex{};
+  tex[5] = 3;
+  full.textures = tex;
+  std::vector<uint8_t> buf;
+  RecordWriter w(buf);
+  full.save(w);
+  Land back = Land::load(parse_record(buf));
+  EXPECT_EQ(back.flags, 0u);
+  EXPECT_TRUE(back.heights_valid());
+  EXPECT_TRUE(back.colors_valid());
+  EXPECT_TRUE(back.textures_valid());
+  EXPECT_EQ(back.heights->decode(), world);
+  EXPECT_EQ(back, full);
+
+  Land empty;
+  empty.flags = land_flags::kHeights | land_flags::kColors | land_flags::kTextures;
+  std::vector<uint8_t> buf2;
+  RecordWriter w2(buf2);
+  empty.save(w2);
+  Land none = Land::load(parse_record(buf2));
+  EXPECT_EQ(none.flags, 7u);
+  EXPECT_FALSE(none.heights_valid());
+  EXPECT_FALSE(none.colors_valid());
+  EXPECT_FALSE(none.textures_valid());
 }
 
 }  // namespace
