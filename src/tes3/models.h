@@ -38,6 +38,10 @@ struct ParsedModel {
   std::vector<ModelShape> shapes;
   scene::Bounds bounds;                    // model space
   std::optional<glm::vec3> attach_light;   // the "AttachLight" node's position, model space
+  // Every external texture the file names, drawn or not (NIF: each
+  // NiSourceTexture's file; Assimp: each material's texture), as written and
+  // without repeats, in file order: what `lx check` looks for.
+  std::vector<std::string> texture_names;
   std::string error;                       // set when the model could not be read
   bool ok() const { return error.empty(); }
 };

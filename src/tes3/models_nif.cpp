@@ -1,6 +1,7 @@
 // NIF to renderer-neutral shapes: the nif model view gives triangles in
 // model space with the properties in force; this maps those properties onto
 // scene::Material (FORMATS.md 3.4, as OpenMW reads them).
+#include <algorithm>
 #include <functional>
 
 #include "core/error.h"
@@ -8,6 +9,7 @@
 #include "formats/nif/file.h"
 #include "formats/nif/model.h"
 #include "formats/nif/nodes.h"
+#include "formats/nif/textures.h"
 #include "tes3/models.h"
 
 namespace lx::tes3 {
@@ -137,6 +139,11 @@ ParsedModel parse_nif(std::span<const uint8_t> bytes, const std::string& name) {
         out.shapes.push_back(std::move(ms));
       }
       out.attach_light = find_attach_light(file);
+      for (const auto& b : file.blocks)
+        if (const auto* src = dynamic_cast<const nif::NiSourceTexture*>(b.get()); src && src->use_external)
+          if (!src->file_name.empty() &&
+              std::find(out.texture_names.begin(), out.texture_names.end(), src->file_name) == out.texture_names.end())
+            out.texture_names.push_back(src->file_name);
     });
   } catch (const Error& e) {
     out = ParsedModel{};
