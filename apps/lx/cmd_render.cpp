@@ -1,4 +1,4 @@
-// lx render [data options] --cell C --out FILE.png: a cell through the
+// lx render [data options] (--cell C | --model M) --out FILE.png: a cell (or one model) through the
 // rasterizer (headless EGL, or --window), the ray tracer, or both side by
 // side with their difference (--renderer compare). The renderers see only
 // the scene; this file is where TES3 data, the camera and the PNG writer meet
@@ -24,6 +24,7 @@
 #include "raster/window.h"
 #include "scene/camera.h"
 #include "tes3/cell_builder.h"
+#include "tes3/model_view.h"
 #include "tes3/textures.h"
 #include "trace/trace.h"
 
@@ -123,20 +124,76 @@ std::vector<uint8_t> side_by_side(const raster::Image& a, const raster::Image& b
   return out;
 }
 
+// --model: the VFS the data options give, or, without any, one whose data
+// folder holds the file (the folder above its meshes\ folder, so that its
+// textures resolve as in a game's data). Returns the VFS path to show.
+std::string model_source(const RenderArgs& a, Context& ctx, std::unique_ptr<vfs::Vfs>& out) {
+  std::filesystem::path file(a.choices.model);
+  bool on_disk = std::filesystem::is_regular_file(file);
+  DataOptions data = a.data;
+  std::string vfs_path = a.choices.model;
+  if (on_disk) {
+    std::filesystem::path abs = std::filesystem::absolute(file).lexically_normal();
+    std::filesystem::path root = abs.parent_path();
+    for (std::filesystem::path p = abs.parent_path(); p.has_parent_path() && p != p.parent_path(); p = p.parent_path())
+      if (iequals(p.filename().string(), "meshes")) {
+        root = p.parent_path();
+        break;
+      }
+    data.data.push_back(root.string());  // last, so that it wins
+    vfs_path = std::filesystem::relative(abs, root).string();
+  } else if (no_data_options(data)) {
+    throw Error(fmt::format("lx render: --model '{}' is not a file; give data options to look it up in", vfs_path));
+  }
+  out = std::make_unique<vfs::Vfs>(build_vfs(data, ctx));
+  return vfs_path;
+}
+
 void run_render(RenderArgs& a, Context& ctx) {
   const RenderChoices& c = a.choices;
   if (c.out.empty() && !c.window) throw Error("lx render: --out FILE.png is required (or --window)");
   if (c.window && c.renderer != "raster") throw Error("lx render: --window shows the rasterizer only");
   if (!c.exr.empty() && c.renderer == "raster") throw Error("lx render: --exr needs --renderer trace or compare");
+  if (!c.model.empty() && !a.cell.cell.empty()) throw Error("lx render: --model and --cell go apart");
 
-  LoadedWorld lw = load_world(a.data, ctx);
-  tes3::ModelLibrary library(*lw.vfs);
-  tes3::BuildReport build;
-  scene::Scene s = tes3::build_cell(*lw.world, *lw.vfs, library, cell_spec(a.cell, lw), a.cell.build, build);
-  report_missing(build, ctx);
+  LoadedWorld lw;
+  std::unique_ptr<tes3::ModelLibrary> library;
+  scene::Scene s;
+  nlohmann::json missing_json;
+  if (c.model.empty()) {
+    lw = load_world(a.data, ctx);
+    library = std::make_unique<tes3::ModelLibrary>(*lw.vfs);
+    tes3::BuildReport build;
+    s = tes3::build_cell(*lw.world, *lw.vfs, *library, cell_spec(a.cell, lw), a.cell.build, build);
+    report_missing(build, ctx);
+    missing_json = scene_summary(s, build, lw.encoding)["missing"];
+  } else {
+    std::string path = model_source(a, ctx, lw.vfs);
+    library = std::make_unique<tes3::ModelLibrary>(*lw.vfs);
+    tes3::ModelViewReport mv;
+    s = tes3::build_model_scene(*lw.vfs, *library, path, mv);
+    missing_json = nlohmann::json::array();
+    if (!mv.error.empty()) {
+      ctx.err << "lx: " << mv.error << "\n";
+      ctx.status = 1;
+      missing_json.push_back({{"kind", "model"}, {"path", mv.model}, {"error", mv.error}});
+    }
+    for (const auto& [t, n] : mv.missing_textures) {
+      ctx.warn(fmt::format("{}: texture {} missing ({} use{})", mv.model, t, n, n == 1 ? "" : "s"));
+      missing_json.push_back({{"kind", "texture"}, {"path", t}, {"uses", n}});
+    }
+  }
 
   if (c.no_fog) s.environment.fog = false;  // the tracer has no switch of its own: the scene is the one truth
-  scene::Camera cam = choose_camera(s, c);
+  scene::Framing framing;
+  scene::Camera cam;
+  if (!c.model.empty() && c.camera.empty() && c.look_at.empty()) {
+    cam = scene::frame_object(s, float(c.width) / float(c.height), c.fov.value_or(45.0f));
+    framing.description = "the model from the front";
+  } else {
+    cam = choose_camera(s, c, &framing);
+  }
+  if (!c.model.empty()) tes3::light_from_camera(s, cam);
   raster::RasterOptions ro = raster_options(c);
   trace::TraceOptions to = trace_options(c);
 
@@ -151,6 +208,12 @@ void run_render(RenderArgs& a, Context& ctx) {
                       {"target", {cam.target.x, cam.target.y, cam.target.z}},
                       {"fov", cam.fov_degrees},
                       {"orthographic", cam.orthographic}};
+  report["missing"] = missing_json;
+  report["view"] = {{"shows", framing.description}, {"cluster", framing.cluster}};
+  if (framing.total) {
+    report["view"]["objects"] = framing.objects;
+    report["view"]["of"] = framing.total;
+  }
 
   if (c.window) {
     raster::run_window(s, tes3::texture_decoder(), ro, "lx: " + to_utf8(s.name, lw.encoding));
@@ -196,6 +259,7 @@ void run_render(RenderArgs& a, Context& ctx) {
   }
   ctx.out << fmt::format("{}: {} ({}x{}, {}, {} lights): {}\n", c.out, report["cell"].get<std::string>(), c.width,
                          c.height, c.renderer, s.lights.size(), summary);
+  ctx.out << fmt::format("view: {}\n", framing.description);
 }
 
 }  // namespace

@@ -22,6 +22,9 @@ void add_render_options(CLI::App* cmd, RenderChoices& c) {
   cmd->add_option("--fov", c.fov, "Vertical field of view, degrees")->check(CLI::Range(1.0f, 170.0f));
   cmd->add_option("--view", c.view, "Framing without --camera: auto (inside interiors, above exteriors) or top (orthographic map)")
       ->check(CLI::IsMember({"auto", "top"}));
+  cmd->add_option("--model", c.model,
+                  "One model instead of a cell, lit as NifSkope lights it: a path the data resolves "
+                  "(meshes\\x.nif) or a file");
   cmd->add_option("--attenuation", c.attenuation, "vanilla (Morrowind), openmw or physical");
   cmd->add_option("--light-mode", c.light_mode, "all, per-object (OpenMW's choice) or nearest-camera (the original engine's)");
   cmd->add_option("--max-lights", c.max_lights, "Lights per object in per-object and nearest-camera modes")
@@ -73,16 +76,17 @@ glm::vec3 parse_point(const std::string& text, const char* option) {
   return p;
 }
 
-scene::Camera choose_camera(const scene::Scene& s, const RenderChoices& c) {
+scene::Camera choose_camera(const scene::Scene& s, const RenderChoices& c, scene::Framing* framing) {
   if (!c.camera.empty() || !c.look_at.empty()) {
     if (!c.camera.empty()) parse_point(c.camera, "--camera");  // a malformed one is the first thing to say
     if (c.camera.empty() || c.look_at.empty()) throw Error("--camera and --look-at go together");
     glm::vec3 eye = parse_point(c.camera, "--camera"), target = parse_point(c.look_at, "--look-at");
     if (glm::distance(eye, target) < 1e-3f) throw Error("--camera and --look-at are the same point");
+    if (framing) framing->description = "the camera given";
     return scene::look_at(s, eye, target, c.fov.value_or(60.0f));
   }
   scene::View view = *scene::parse_view(c.view);
-  scene::Camera cam = scene::frame_camera(s, view, float(c.width) / float(c.height));
+  scene::Camera cam = scene::frame_camera(s, view, float(c.width) / float(c.height), framing);
   if (c.fov && !cam.orthographic) cam.fov_degrees = *c.fov;
   return cam;
 }

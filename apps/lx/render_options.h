@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "raster/options.h"
+#include "scene/camera.h"
 #include "scene/scene.h"
 #include "trace/trace.h"
 
@@ -24,6 +25,7 @@ struct RenderChoices {
   std::string camera, look_at;      // "X,Y,Z" in world units
   std::optional<float> fov;         // vertical, degrees
   std::string view = "auto";        // auto | top
+  std::string model;                // one model instead of a cell (a VFS path or a file)
   // Light model (both renderers).
   std::string attenuation = "vanilla";
   std::string light_mode = "all";
@@ -56,8 +58,8 @@ void add_render_options(CLI::App* cmd, RenderChoices& c);
 glm::vec3 parse_point(const std::string& text, const char* option);
 
 // --camera / --look-at, else --view's framing (scene::frame_camera); --fov
-// applies to either.
-scene::Camera choose_camera(const scene::Scene& s, const RenderChoices& c);
+// applies to either. `framing`, when given, says what the view shows.
+scene::Camera choose_camera(const scene::Scene& s, const RenderChoices& c, scene::Framing* framing = nullptr);
 
 // Throw lx::Error for names that are not one of the choices.
 raster::RasterOptions raster_options(const RenderChoices& c);

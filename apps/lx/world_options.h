@@ -22,5 +22,7 @@ tes3::CellSpec cell_spec(const CellOptions& o, const LoadedWorld& lw);
 // Warnings for what a build could not find (models, textures) and its own
 // warnings; lx scene and lx render print them alike (cmd_scene.cpp).
 void report_missing(const tes3::BuildReport& report, Context& ctx);
+// lx scene's summary of a built cell (counts, bounds, "missing" entries).
+nlohmann::json scene_summary(const scene::Scene& s, const tes3::BuildReport& report, CodePage cp);
 
 }  // namespace lx::cli

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "scene/scene.h"
@@ -13,7 +14,27 @@ namespace lx::scene {
 enum class View { Auto, Top };
 std::optional<View> parse_view(std::string_view s);
 
-Camera frame_camera(const Scene& scene, View view, float aspect);
+// What an automatic view chose to show, in words for the user.
+struct Framing {
+  Bounds shown;             // the world box the camera frames
+  size_t objects = 0;       // instances inside it
+  size_t total = 0;         // instances in the scene (overlays not counted)
+  bool cluster = false;     // a part of a cell too large to see at once
+  std::string description;  // e.g. "the densest cluster: 85 of 221 objects, ..."
+};
+
+// Interiors whose floor plan is wider than can be seen through their fog
+// (or wider than kClusterSpan) are framed on their densest cluster of
+// objects instead of their whole bounds: modders' showcase cells hold
+// clusters tens of thousands of units apart, and a view of the whole box
+// is black fog.
+inline constexpr float kClusterSpan = 8192.0f;
+Camera frame_camera(const Scene& scene, View view, float aspect, Framing* framing = nullptr);
+
+// One object seen as a model viewer shows it: from the front (looking
+// north, +Y), a little to the right and above, far enough back for its
+// bounding sphere to fill most of the view.
+Camera frame_object(const Scene& scene, float aspect, float fov_degrees = 45.0f);
 
 // A perspective camera at `eye` looking at `target`, with near and far
 // planes that hold the scene's bounds.
