@@ -42,6 +42,16 @@ nlohmann::json cell_json(const tes3::CellCheck& c, const tes3::MergedCell& mc, C
                         {"resolved", t.resolved ? nlohmann::json(*t.resolved) : nlohmann::json(nullptr)},
                         {"models", t.models}});
   j["textures"] = std::move(textures);
+  if (c.land) {
+    nlohmann::json terrain = nlohmann::json::array();
+    for (const auto& t : c.terrain)
+      terrain.push_back({{"index", t.index},
+                         {"name", to_utf8(t.name, cp)},
+                         {"resolved", t.resolved ? nlohmann::json(*t.resolved) : nlohmann::json(nullptr)},
+                         {"tiles", t.tiles},
+                         {"unknown_index", t.unknown_index}});
+    j["terrain"] = std::move(terrain);
+  }
   j["clean"] = c.clean();
   return j;
 }
@@ -64,6 +74,13 @@ void print_cell(const tes3::CellCheck& c, Context& ctx, CodePage cp) {
     if (!t.resolved)
       ctx.out << fmt::format("  no texture  {} (named by {} model{})\n", to_utf8(t.name, cp), t.models,
                              t.models == 1 ? "" : "s");
+  for (const auto& t : c.terrain) {
+    if (t.unknown_index)
+      ctx.out << fmt::format("  no LTEX     terrain index {} ({} tiles, drawn with the default texture)\n", t.index,
+                             t.tiles);
+    if (!t.resolved)
+      ctx.out << fmt::format("  no texture  {} (terrain, {} tiles)\n", to_utf8(t.name, cp), t.tiles);
+  }
 }
 
 }  // namespace
@@ -98,7 +115,8 @@ void add_check(CLI::App& app, Context& ctx) {
     tes3::ContentCheck check = tes3::check_content(*lw.world, *lw.vfs, library, cells, co);
     bar.finish();
 
-    size_t refs = 0, resolved = 0, lights = 0, ids = 0, id_refs = 0, models_missing = 0, broken = 0, tex_missing = 0;
+    size_t refs = 0, resolved = 0, lights = 0, ids = 0, id_refs = 0, models_missing = 0, broken = 0, tex_missing = 0,
+           terrain = 0;
     for (const auto& c : check.cells) {
       refs += c.references;
       resolved += c.resolved;
@@ -108,6 +126,7 @@ void add_check(CLI::App& app, Context& ctx) {
       models_missing += c.models_missing();
       broken += c.models_broken();
       tex_missing += c.textures_missing();
+      terrain += c.terrain_problems();
     }
     bool clean = check.clean();
     if (!clean) ctx.status = 1;
@@ -126,7 +145,8 @@ void add_check(CLI::App& app, Context& ctx) {
                       {"resolved", resolved},            {"lights", lights},
                       {"unresolved_ids", ids},           {"unresolved_references", id_refs},
                       {"models_read", check.models_read}, {"models_missing", models_missing},
-                      {"models_broken", broken},         {"textures_missing", tex_missing}};
+                      {"models_broken", broken},         {"textures_missing", tex_missing},
+                      {"terrain_problems", terrain}};
       j["clean"] = clean;
       ctx.print_json(j);
       return;
@@ -137,9 +157,9 @@ void add_check(CLI::App& app, Context& ctx) {
     for (const auto& c : check.cells) print_cell(c, ctx, lw.encoding);
     ctx.out << fmt::format(
         "{} cell{}, {} references ({} resolved, {} lights), {} models read: {} references name no record ({} IDs), "
-        "{} models missing, {} broken, {} textures missing{}\n",
+        "{} models missing, {} broken, {} textures missing, {} terrain problems{}\n",
         check.cells.size(), check.cells.size() == 1 ? "" : "s", refs, resolved, lights, check.models_read, id_refs, ids,
-        models_missing, broken, tex_missing, clean ? "; everything resolves" : "");
+        models_missing, broken, tex_missing, terrain, clean ? "; everything resolves" : "");
   });
 }
 

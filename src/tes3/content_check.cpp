@@ -27,6 +27,11 @@ size_t CellCheck::textures_missing() const {
   return static_cast<size_t>(std::count_if(textures.begin(), textures.end(), [](const auto& t) { return !t.resolved; }));
 }
 
+size_t CellCheck::terrain_problems() const {
+  return static_cast<size_t>(
+      std::count_if(terrain.begin(), terrain.end(), [](const auto& t) { return t.unknown_index || !t.resolved; }));
+}
+
 bool ContentCheck::clean() const {
   if (!errors.empty() || !missing_masters.empty()) return false;
   return std::all_of(cells.begin(), cells.end(), [](const CellCheck& c) { return c.clean(); });
@@ -92,6 +97,26 @@ size_t parse_all(const std::set<std::string>& paths, const vfs::Vfs& vfs, ModelL
   return todo.size();
 }
 
+// The terrain's VTEX indices through the LTEX records of the LAND's own
+// file, as add_terrain draws them (terrain.cpp).
+void check_terrain(const World& world, const vfs::Vfs& vfs, const MergedCell& cell, CellCheck& c) {
+  const MergedLand* ml = world.land(cell.header.grid_x, cell.header.grid_y);
+  if (!ml || !ml->land.textures_valid()) return;
+  c.land = true;
+  std::map<uint16_t, size_t> tiles;
+  for (uint16_t v : *ml->land.textures) ++tiles[v];
+  for (auto [v, n] : tiles) {
+    TerrainTextureCheck t;
+    t.index = v;
+    t.tiles = n;
+    std::optional<std::string> name = v ? world.land_texture(ml->file, v) : std::nullopt;
+    t.unknown_index = v && !name;
+    t.name = name ? *name : "_land_default.dds";
+    t.resolved = vfs.resolve_texture(t.name);
+    c.terrain.push_back(std::move(t));
+  }
+}
+
 }  // namespace
 
 ContentCheck check_content(const World& world, const vfs::Vfs& vfs, ModelLibrary& models,
@@ -138,6 +163,8 @@ ContentCheck check_content(const World& world, const vfs::Vfs& vfs, ModelLibrary
     for (auto& [k, t] : textures) s.check.textures.push_back(std::move(t));
     out.cells.push_back(std::move(s.check));
   }
+  for (size_t i = 0; i < cells.size(); ++i)
+    if (!cells[i]->interior()) check_terrain(world, vfs, *cells[i], out.cells[i]);
   return out;
 }
 

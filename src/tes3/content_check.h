@@ -31,6 +31,17 @@ struct TextureCheck {
   size_t models = 0;                    // how many of the cell's models name it
 };
 
+// A texture the cell's terrain (LAND VTEX) uses. An index that its file's
+// LTEX records do not define is drawn with the default texture, as OpenMW
+// does, and reported.
+struct TerrainTextureCheck {
+  uint16_t index = 0;                   // VTEX value; 0 is the default texture
+  std::string name;                     // the LTEX file name (or the default's)
+  std::optional<std::string> resolved;  // the VFS path it resolves to
+  size_t tiles = 0;                     // of the 256
+  bool unknown_index = false;           // no LTEX defines it
+};
+
 struct CellCheck {
   std::string label;
   bool interior = true;
@@ -41,11 +52,17 @@ struct CellCheck {
   std::map<std::string, size_t> unresolved_ids;  // lower-case ID -> references
   std::vector<ModelCheck> models;                // by path
   std::vector<TextureCheck> textures;            // by name
+  bool land = false;                             // exteriors: a LAND record with textures
+  std::vector<TerrainTextureCheck> terrain;      // by VTEX index
 
   size_t models_missing() const;
   size_t models_broken() const;
   size_t textures_missing() const;
-  bool clean() const { return unresolved_ids.empty() && !models_missing() && !models_broken() && !textures_missing(); }
+  size_t terrain_problems() const;  // unknown indices and unresolved files
+  bool clean() const {
+    return unresolved_ids.empty() && !models_missing() && !models_broken() && !textures_missing() &&
+           !terrain_problems();
+  }
 };
 
 struct ContentCheck {

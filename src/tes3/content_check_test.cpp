@@ -12,6 +12,8 @@
 #include "core/mapped_file.h"
 #include "core/strings.h"
 #include "core/test_support.h"
+#include "formats/esm/land.h"
+#include "formats/esm/landtexture.h"
 #include "formats/esm/light.h"
 #include "formats/esm/object.h"
 #include "formats/esm/plugin_writer.h"
@@ -107,6 +109,57 @@ TEST(ContentCheck, ReportsEachKindOfProblem) {
   EXPECT_EQ(cc.textures_missing(), 1u);
   EXPECT_FALSE(cc.clean());
   EXPECT_TRUE(check.cells[1].clean());
+}
+
+// The terrain's VTEX indices go through its file's LTEX records: an index
+// no LTEX defines, and an LTEX whose file is absent, are reported.
+TEST(ContentCheck, TerrainTexturesResolveThroughTheirFilesLtex) {
+  test::TempDir dir;
+  std::filesystem::create_directories(dir.path() / "Data/textures");
+  write_file(dir.path() / "Data/textures/grass.dds", std::vector<uint8_t>(16, 0));
+  write_file(dir.path() / "Data/textures/_land_default.dds", std::vector<uint8_t>(16, 0));
+  esm::PluginWriter w(esm::Header{});
+  for (auto [id, index, file] : {std::tuple{"grass", 0u, "grass.tga"}, std::tuple{"rock", 1u, "rock.tga"}}) {
+    esm::LandTexture t;
+    t.id = id;
+    t.index = index;
+    t.texture = file;
+    w.add(t);
+  }
+  esm::Cell ext;
+  ext.grid_x = 3;
+  ext.grid_y = 4;
+  w.add(ext);
+  esm::Land land;
+  land.grid_x = 3;
+  land.grid_y = 4;
+  land.textures.emplace();
+  for (size_t i = 0; i < esm::kLandTextures; ++i) (*land.textures)[i] = i < 100 ? 1 : i < 200 ? 2 : i < 250 ? 9 : 0;
+  w.add(land);
+  write_file(dir.path() / "Data/land.esp", w.finish());
+  vfs::Config cfg;
+  cfg.data_dirs = {dir.path() / "Data"};
+  cfg.content = {"land.esp"};
+  vfs::Vfs v(cfg);
+  World world = World::load(v);
+  ModelLibrary lib(v);
+  ContentCheck check = check_content(world, v, lib);
+  ASSERT_EQ(check.cells.size(), 1u);
+  const CellCheck& c = check.cells[0];
+  EXPECT_TRUE(c.land);
+  ASSERT_EQ(c.terrain.size(), 4u);  // indices 0, 1, 2, 9
+  EXPECT_EQ(c.terrain[0].index, 0u);
+  EXPECT_EQ(c.terrain[0].tiles, 6u);
+  EXPECT_TRUE(c.terrain[0].resolved);
+  EXPECT_EQ(c.terrain[1].name, "grass.tga");
+  EXPECT_EQ(c.terrain[1].resolved, "textures\\grass.dds");
+  EXPECT_EQ(c.terrain[1].tiles, 100u);
+  EXPECT_EQ(c.terrain[2].name, "rock.tga");
+  EXPECT_FALSE(c.terrain[2].resolved);
+  EXPECT_TRUE(c.terrain[3].unknown_index);
+  EXPECT_EQ(c.terrain[3].tiles, 50u);
+  EXPECT_EQ(c.terrain_problems(), 2u);
+  EXPECT_FALSE(check.clean());
 }
 
 // ---- real mods ----
