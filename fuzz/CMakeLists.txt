@@ -15,6 +15,7 @@ lx_fuzz_target(dds lx_image)
 lx_fuzz_target(raster lx_image)
 lx_fuzz_target(config lx_vfs)
 lx_fuzz_target(cell lx_tes3 lx_sample)
+lx_fuzz_target(model lx_tes3)  # the Assimp path: Collada, OBJ, glTF
 
 # Writes the sample data set and its archive's entries as loose files, for
 # the seed corpora (scripts/fuzz.sh); an ordinary program, no libFuzzer.

@@ -19,7 +19,7 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
 build="$root/build/fuzz"
-targets=(esm bsa nif dds raster config cell)
+targets=(esm bsa nif dds raster config cell model)
 realdata="${LX_REALDATA:-$root/../shared/realdata}"
 # Absolute, so that the seed links work from build/fuzz/seeds.
 [ -d "$realdata" ] && realdata="$(cd "$realdata" && pwd)"
@@ -32,10 +32,11 @@ usage() {
 }
 
 # Inputs above these are cut by libFuzzer; plugins and archives get room for
-# several records or entries, the rest 1 MiB (64 KiB of config text).
+# several records or entries, models for the 3 MB Collada seed, the rest
+# 1 MiB (64 KiB of config text).
 max_len() {
   case "$1" in
-    esm | bsa) echo $((4 << 20)) ;;
+    esm | bsa | model) echo $((4 << 20)) ;;
     config) echo $((64 << 10)) ;;
     *) echo $((1 << 20)) ;;
   esac
@@ -92,6 +93,19 @@ make_seeds() {
     >"$seeds/config/Morrowind.ini"
   printf 'data="/x/&"y&&"\ndata-local=rel\ncontent=a.esm\nfallback-archive=b.bsa\nencoding=win1251\nreplace=content\n' \
     >"$seeds/config/quoting.cfg"
+  # Models for the Assimp path: the Collada files of the OpenMW example suite,
+  # and a small OBJ and glTF (one triangle, its buffer inline) made here.
+  mapfile -t f < <(find_ext mods dae)
+  link "$seeds/model" "${f[@]}"
+  printf 'mtllib none.mtl\no quad\nv 0 0 0\nv 64 0 0\nv 64 64 0\nv 0 64 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\nf 1/1/1 2/2/1 3/3/1 4/4/1\n' \
+    >"$seeds/model/quad.obj"
+  printf '%s' '{"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],'\
+'"meshes":[{"primitives":[{"attributes":{"POSITION":1},"indices":0}]}],'\
+'"buffers":[{"uri":"data:application/octet-stream;base64,AAABAAIAAAAAAAAAAAAAAAAAAAAAAIA/AAAAAAAAAAAAAAAAAACAPwAAAAA=","byteLength":44}],'\
+'"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":6,"target":34963},{"buffer":0,"byteOffset":8,"byteLength":36,"target":34962}],'\
+'"accessors":[{"bufferView":0,"componentType":5123,"count":3,"type":"SCALAR","max":[2],"min":[0]},'\
+'{"bufferView":1,"componentType":5126,"count":3,"type":"VEC3","max":[1,1,0],"min":[0,0,0]}]}' \
+    >"$seeds/model/triangle.gltf"
 }
 
 # run_one TARGET SECONDS: returns libFuzzer's status.
