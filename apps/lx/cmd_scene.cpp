@@ -18,6 +18,11 @@ nlohmann::json scene_summary(const scene::Scene& s, const tes3::BuildReport& rep
   j["textures"] = s.textures.size();
   j["lights"] = s.lights.size();
   j["triangles"] = s.triangle_count();
+  // NIF particle systems, before they become camera-facing quads.
+  size_t particles = 0;
+  for (const auto& p : s.particles) particles += p.positions.size();
+  j["particle_systems"] = s.particles.size();
+  j["particles"] = particles;
   scene::Bounds b = s.bounds();
   if (b.empty())
     j["bounds"] = nullptr;

@@ -118,6 +118,18 @@ struct Instance {
   int overlay_of = -1;
 };
 
+// Camera-facing sprites at one moment (a NIF particle system): plain data
+// that no renderer draws as it is; scene::bake_particles (particles.h) turns
+// them into quads for a camera, as ordinary meshes and instances.
+struct Particles {
+  int material = -1;
+  glm::mat4 transform{1.0f};  // particle space to world space
+  std::vector<glm::vec3> positions;
+  std::vector<float> sizes;    // half the side of each square, particle-space units
+  std::vector<glm::vec4> colors;  // RGBA 0..1, one per particle
+  std::string source;          // what placed it (a reference ID), for messages
+};
+
 struct LightFlags {
   bool negative = false;
   bool flicker = false, flicker_slow = false;
@@ -166,6 +178,7 @@ struct Scene {
   std::vector<TextureHandle> textures;
   std::vector<Instance> instances;
   std::vector<PointLight> lights;
+  std::vector<Particles> particles;  // not yet baked into instances
   Environment environment;
   Camera camera;
 

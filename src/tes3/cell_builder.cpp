@@ -132,7 +132,7 @@ struct Builder {
       std::string path = vfs::Vfs::resolve_mesh(model);
       const PlacedModel& placed = models.place(path);
       parsed = placed.model;
-      if (!parsed || !parsed->ok() || placed.parts.empty()) {
+      if (!parsed || !parsed->ok() || !placed.drawable()) {
         MissingModel& m = missing[path];
         m.path = path;
         m.cell = cell_label;
@@ -142,6 +142,7 @@ struct Builder {
         scene.instances.push_back({mesh, mat, xf, ref.id, true});
       } else {
         for (auto [mesh, mat] : placed.parts) scene.instances.push_back({mesh, mat, xf, ref.id, false});
+        models.add_particles(placed, xf, ref.id);
       }
     }
     if (light) add_light(*light, xf, parsed);
@@ -179,7 +180,7 @@ struct Builder {
 scene::Scene build_cell(const World& world, const vfs::Vfs& vfs, ModelLibrary& library, const CellSpec& spec,
                         const BuildOptions& options, BuildReport& report) {
   scene::Scene scene;
-  Builder b{world, vfs, SceneModels(scene, library, vfs), scene, options, report, {}};
+  Builder b{world, vfs, SceneModels(scene, library, vfs, options.time), scene, options, report, {}};
 
   std::vector<const MergedCell*> cells;
   if (spec.grid) {

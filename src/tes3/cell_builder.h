@@ -33,6 +33,8 @@ struct BuildOptions {
   int radius = 0;
   // Emitter size for lights without a model (the ray tracer's sphere).
   float default_light_size = 8.0f;
+  // Seconds since the cell loaded: the moment its particle systems show.
+  float time = 0.0f;
 };
 
 struct MissingModel {

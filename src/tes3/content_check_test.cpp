@@ -18,6 +18,7 @@
 #include "formats/esm/object.h"
 #include "formats/esm/plugin_writer.h"
 #include "formats/nif/builder.h"
+#include "tes3/cell_builder.h"
 #include "vfs/vfs.h"
 
 namespace lx::tes3 {
@@ -77,7 +78,9 @@ TEST(ContentCheck, ReportsEachKindOfProblem) {
   vfs::Vfs v(cfg);
   World world = World::load(v);
   ModelLibrary lib(v);
-  ContentCheck check = check_content(world, v, lib, {}, {.threads = 2});
+  CheckOptions two;
+  two.threads = 2;
+  ContentCheck check = check_content(world, v, lib, {}, two);
   ASSERT_EQ(check.cells.size(), 2u);
   ASSERT_EQ(check.warnings.size(), 1u);
   EXPECT_NE(check.warnings[0].find("Morrowind.esm"), std::string::npos);
@@ -261,6 +264,85 @@ TEST(ContentCheckRealMods, EveryOaabCellChecksAndEveryPresentModelParses) {
       EXPECT_TRUE(!m.present || m.error.empty()) << cc.label << ": " << m.path << ": " << m.error;
     }
   EXPECT_GT(models, 600u);
+}
+
+}  // namespace
+}  // namespace lx::tes3
+
+namespace lx::tes3 {
+namespace {
+
+// The OpenMW example suite (OpenMW-CS files): template.omwgame's island at
+// (0,0) with landracer.omwaddon's six Collada creatures placed on it and
+// its changes to the master's references (five deleted), and the terrain
+// from a LAND whose DATA flags are 0.
+TEST(ContentCheckRealMods, TheExampleSuiteIslandHasItsCreaturesAndTerrain) {
+  LX_REQUIRE_REALDATA(root);
+  nlohmann::json addon = expected_mods(root)["openmw_example_props"]["files"]
+                                        ["openmw_example_props/example_animated_creature/data/landracer.omwaddon"];
+  size_t live = 0, named_landracer = 0;
+  for (const auto& r : addon["cells"][0]["refs"])
+    if (!r["deleted"].get<bool>()) {
+      ++live;
+      named_landracer += iequals(r["id"].get<std::string>(), "LandRacer");
+    }
+  vfs::Config cfg;
+  cfg.data_dirs = {root / "esm/openmw_example_suite", root / "mods/openmw_example_props/example_animated_creature/data"};
+  cfg.content = {"template.omwgame", "landracer.omwaddon"};
+  vfs::Vfs v(cfg);
+  World world = World::load(v);
+  ModelLibrary lib(v);
+  const MergedCell* island = world.exterior(0, 0);
+  ASSERT_NE(island, nullptr);
+  ContentCheck check = check_content(world, v, lib, {island});
+  const CellCheck& c = check.cells.at(0);
+  EXPECT_EQ(c.references, live);
+  EXPECT_EQ(c.resolved, named_landracer);
+  ASSERT_EQ(c.models.size(), 1u);
+  EXPECT_EQ(c.models[0].path, "meshes\\land_racer.dae");
+  EXPECT_TRUE(c.models[0].ok()) << c.models[0].error;
+  EXPECT_EQ(c.models[0].references, named_landracer);
+  ASSERT_EQ(c.textures.size(), 1u);
+  EXPECT_TRUE(c.textures[0].resolved) << c.textures[0].name;
+  EXPECT_TRUE(c.land);  // DATA = 0, VTEX present
+
+  BuildReport report;
+  scene::Scene s = build_cell(world, v, lib, CellSpec::parse("0,0"), {}, report);
+  EXPECT_EQ(report.references, named_landracer);
+  EXPECT_TRUE(report.missing_models.empty());
+  size_t racers = 0;
+  for (const auto& i : s.instances) racers += iequals(i.source, "LandRacer") && !i.placeholder;
+  EXPECT_EQ(racers, named_landracer);
+  // The terrain is the island, not the flat default plane.
+  EXPECT_GT(s.bounds().max.z, 500.0f);
+}
+
+// Every cell of both OAAB plugins builds; what the build could not place
+// is what the check reports, and every reference is placed or skipped.
+TEST(ContentCheckRealMods, EveryOaabCellBuildsWithWhatTheCheckFinds) {
+  LX_REQUIRE_REALDATA(root);
+  Oaab o = load_oaab(root);
+  ContentCheck check = check_content(*o.world, *o.vfs, *o.models);
+  for (size_t i = 0; i < check.cells.size(); ++i) {
+    const CellCheck& cc = check.cells[i];
+    SCOPED_TRACE(cc.label);
+    BuildReport report;
+    scene::Scene s = build_cell(*o.world, *o.vfs, *o.models, CellSpec::parse(cc.label), {}, report);
+    EXPECT_EQ(report.references + report.skipped, cc.references);
+    std::set<std::string> built_missing, checked_missing;
+    for (const auto& m : report.missing_models) built_missing.insert(m.path);
+    for (const auto& m : cc.models)
+      if (!m.ok()) checked_missing.insert(m.path);
+    // A present model with nothing to draw (markers made of collision
+    // only) is 'missing' to the build but fine to the check.
+    for (const auto& p : checked_missing) EXPECT_TRUE(built_missing.count(p)) << p;
+    for (const auto& p : built_missing)
+      if (!checked_missing.count(p)) {
+        std::shared_ptr<const ParsedModel> pm = o.models->get(p);
+        EXPECT_TRUE(pm->ok() && pm->shapes.empty()) << p;
+      }
+    EXPECT_GE(s.instances.size(), report.references - cc.lights_without_model);
+  }
 }
 
 }  // namespace

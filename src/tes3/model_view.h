@@ -21,8 +21,9 @@ struct ModelViewReport {
 
 // `path` is a VFS path ("meshes\x\y.nif"; "meshes\" is added when absent).
 // A model that cannot be read gives the placeholder box and report.error.
+// `time`: seconds since the model appeared, for its particle systems.
 scene::Scene build_model_scene(const vfs::Vfs& vfs, ModelLibrary& library, const std::string& path,
-                               ModelViewReport& report);
+                               ModelViewReport& report, float time = 0);
 
 // NifSkope's default light: ambient 0.4, diffuse 0.8, from the eye
 // ("frontal"). Call it once the camera is chosen.

@@ -29,8 +29,8 @@ size_t ModelLibrary::parsed() const {
   return models_.size();
 }
 
-SceneModels::SceneModels(scene::Scene& scene, ModelLibrary& library, const vfs::Vfs& vfs)
-    : scene_(scene), library_(library), vfs_(vfs) {}
+SceneModels::SceneModels(scene::Scene& scene, ModelLibrary& library, const vfs::Vfs& vfs, float time)
+    : scene_(scene), library_(library), vfs_(vfs), time_(time) {}
 
 int SceneModels::texture(const std::string& file) {
   std::string key = normalize_path(file);
@@ -51,10 +51,13 @@ const PlacedModel& SceneModels::place(const std::string& path) {
   std::string key = normalize_path(path);
   if (auto it = placed_.find(key); it != placed_.end()) {
     // A texture counted missing once per use, not per model.
-    for (const auto& [mesh, mat] : it->second.parts)
+    auto count = [&](int mat) {
       for (const auto& b : scene_.materials[mat].textures)
         if (b.texture >= 0)
           if (auto m = missing_by_index_.find(b.texture); m != missing_by_index_.end()) ++missing_textures_[m->second];
+    };
+    for (const auto& [mesh, mat] : it->second.parts) count(mat);
+    for (const auto& p : it->second.particles) count(p.material);
     return it->second;
   }
   std::shared_ptr<const ParsedModel> model = library_.get(key);
@@ -72,8 +75,36 @@ const PlacedModel& SceneModels::place(const std::string& path) {
       scene_.materials.push_back(std::move(m));
       placed.parts.push_back({mesh, mat});
     }
+    for (const ModelParticles& p : model->particles) place_particles(p, placed);
   }
   return placed_.emplace(key, std::move(placed)).first->second;
+}
+
+// A particle system at the build's time, in its own material (textures
+// resolved as shapes' are); its particles stay in particle-system space.
+void SceneModels::place_particles(const ModelParticles& p, PlacedModel& placed) {
+  scene::Particles set;
+  scene::Material m = p.material;
+  for (size_t slot = 0; slot < scene::kTextureSlots; ++slot)
+    if (!p.texture_files[slot].empty()) m.textures[slot].texture = texture(p.texture_files[slot]);
+  set.material = static_cast<int>(scene_.materials.size());
+  scene_.materials.push_back(std::move(m));
+  set.transform = p.transform;
+  for (const nif::Particle& q : nif::simulate(p.system, time_, p.seed)) {
+    set.positions.push_back({q.position.x, q.position.y, q.position.z});
+    set.sizes.push_back(q.size);
+    set.colors.push_back({q.color.r, q.color.g, q.color.b, q.color.a});
+  }
+  placed.particles.push_back(std::move(set));
+}
+
+void SceneModels::add_particles(const PlacedModel& placed, const glm::mat4& transform, const std::string& source) {
+  for (const scene::Particles& p : placed.particles) {
+    scene::Particles set = p;
+    set.transform = transform * p.transform;
+    set.source = source;
+    scene_.particles.push_back(std::move(set));
+  }
 }
 
 std::pair<int, int> SceneModels::placeholder() {

@@ -17,6 +17,7 @@
 
 #include <glm/glm.hpp>
 
+#include "formats/nif/particle_sim.h"
 #include "scene/scene.h"
 
 namespace lx::vfs {
@@ -34,8 +35,19 @@ struct ModelShape {
   std::array<std::string, scene::kTextureSlots> texture_files;
 };
 
+// A particle system, kept as what the simulation needs, so that one parsed
+// model serves builds at any time.
+struct ModelParticles {
+  nif::ParticleSystemDesc system;
+  glm::mat4 transform{1.0f};  // particle-system space to model space
+  scene::Material material;
+  std::array<std::string, scene::kTextureSlots> texture_files;
+  uint64_t seed = 0;
+};
+
 struct ParsedModel {
   std::vector<ModelShape> shapes;
+  std::vector<ModelParticles> particles;
   scene::Bounds bounds;                    // model space
   std::optional<glm::vec3> attach_light;   // the "AttachLight" node's position, model space
   // Every external texture the file names, drawn or not (NIF: each
@@ -66,18 +78,25 @@ ParsedModel parse_nif(std::span<const uint8_t> bytes, const std::string& name);
 ParsedModel parse_with_assimp(std::span<const uint8_t> bytes, const std::string& name);
 bool is_assimp_model(std::string_view path);  // .dae .obj .gltf .glb .fbx
 
-// The part of a scene that a model became: one (mesh, material) pair per shape.
+// The part of a scene that a model became: one (mesh, material) pair per
+// shape, and its particle systems at the build's time, in model space.
 struct PlacedModel {
   std::vector<std::pair<int, int>> parts;
+  std::vector<scene::Particles> particles;
   const ParsedModel* model = nullptr;
+  bool drawable() const { return !parts.empty() || !particles.empty(); }
 };
 
 class SceneModels {
  public:
-  SceneModels(scene::Scene& scene, ModelLibrary& library, const vfs::Vfs& vfs);
+  // `time`: seconds since the models appeared, for their particle systems.
+  SceneModels(scene::Scene& scene, ModelLibrary& library, const vfs::Vfs& vfs, float time = 0);
   // Adds the model's meshes and materials to the scene the first time; the
   // same parts afterwards.
   const PlacedModel& place(const std::string& path);
+  // Adds the placed model's particle sets to the scene, each moved by
+  // `transform` (model to world), named after `source`.
+  void add_particles(const PlacedModel& placed, const glm::mat4& transform, const std::string& source);
   // The index of a texture in the scene, added on first use; missing files
   // still get a handle (its acquire fails) and are listed in missing_textures.
   int texture(const std::string& file);
@@ -88,9 +107,12 @@ class SceneModels {
   const std::map<std::string, size_t>& missing_textures() const { return missing_textures_; }
 
  private:
+  void place_particles(const ModelParticles& p, PlacedModel& placed);
+
   scene::Scene& scene_;
   ModelLibrary& library_;
   const vfs::Vfs& vfs_;
+  float time_ = 0;
   std::map<std::string, PlacedModel> placed_;
   std::map<std::string, std::shared_ptr<const ParsedModel>> keep_;
   std::map<std::string, int> textures_;

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <functional>
 
+#include <glm/gtc/type_ptr.hpp>
+
 #include "core/error.h"
 #include "core/strings.h"
 #include "formats/nif/file.h"
@@ -137,6 +139,20 @@ ParsedModel parse_nif(std::span<const uint8_t> bytes, const std::string& name) {
         ms.material.name = s.name;
         out.bounds.add(ms.mesh.bounds);
         out.shapes.push_back(std::move(ms));
+      }
+      // Particle systems: drawn with vertex colours (OpenMW applies the
+      // drawable properties to a particle system as to a shape that has
+      // them: nifloader.cpp handleParticleSystem).
+      for (const nif::ParticleShape& p : model.particles) {
+        ModelParticles mp;
+        mp.system = p.system;
+        float m[16];
+        p.world.to_mat4(m);
+        mp.transform = glm::make_mat4(m);
+        mp.material = material_of(p.state, true, mp.texture_files);
+        mp.material.name = p.name;
+        mp.seed = nif::particle_seed(p.block);
+        out.particles.push_back(std::move(mp));
       }
       out.attach_light = find_attach_light(file);
       for (const auto& b : file.blocks)

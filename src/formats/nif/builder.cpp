@@ -111,6 +111,75 @@ Ref<NiNode> Builder::add_node(Ref<NiNode> parent, std::string name, const Transf
   return ref;
 }
 
+Ref<NiNode> Builder::add_particle_node(Ref<NiNode> parent, std::string name, uint16_t flags,
+                                       const Transform& local) {
+  NiNode& par = at(parent);
+  auto [ref, node] = file_.emplace<NiBSParticleNode>();
+  node->name = std::move(name);
+  node->flags = flags;
+  node->rotation = local.rotation;
+  node->translation = local.translation;
+  node->scale = local.scale;
+  par.children.push_back(ref);
+  return ref;
+}
+
+ParticleRefs Builder::add_particles(Ref<NiNode> parent, std::string name, const std::vector<Vec3>& positions,
+                                    const Transform& local, Ref<NiAVObject> emitter) {
+  NiNode& par = at(parent);
+  if (positions.size() > 0xFFFF)
+    throw FormatError(fmt::format("builder: {} particles (at most 65535)", positions.size()));
+  auto n = static_cast<uint16_t>(positions.size());
+  auto [shape_ref, shape] = file_.emplace<NiAutoNormalParticles>();
+  shape->name = std::move(name);
+  shape->rotation = local.rotation;
+  shape->translation = local.translation;
+  shape->scale = local.scale;
+  auto [data_ref, data] = file_.emplace<NiAutoNormalParticlesData>();
+  data->vertices = positions;
+  data->sync_counts();
+  data->num_particles = n;
+  data->num_active = n;
+  data->has_sizes = 1;
+  data->sizes.assign(n, 1.0f);
+  shape->data = data_ref;
+  auto [ctrl_ref, ctrl] = file_.emplace<NiParticleSystemController>();
+  ctrl->flags = 0x8;  // active, looping
+  ctrl->target = Ptr<NiObjectNET>(shape_ref.index);
+  ctrl->emitter = Ptr<NiAVObject>(emitter.null() ? parent.index : emitter.index);
+  ctrl->use_birth_rate = 1;
+  ctrl->emit_stop_time = 1e9f;
+  ctrl->stop_time = 1e9f;
+  ctrl->lifetime = 1;
+  for (uint16_t i = 0; i < n; ++i) {
+    ParticleInfo p;
+    p.life_span = 1;
+    p.code = i;
+    ctrl->particles.push_back(p);
+  }
+  ctrl->num_valid = n;
+  shape->controller = ctrl_ref;
+  par.children.push_back(shape_ref);
+  return {shape_ref, data_ref, ctrl_ref};
+}
+
+void Builder::chain_modifier(Ref<NiParticleSystemController> controller, Ref<NiParticleModifier> m, bool collider) {
+  NiParticleSystemController& c = at(controller);
+  at(m).controller = Ptr<NiParticleSystemController>(controller.index);
+  Ref<NiParticleModifier> head = collider ? Ref<NiParticleModifier>(c.particle_collider) : c.particle_modifier;
+  if (head.null()) {
+    if (collider)
+      c.particle_collider = Ref<NiParticleCollider>(m.index);
+    else
+      c.particle_modifier = m;
+    return;
+  }
+  // Appended at the end: modifiers act in chain order.
+  NiParticleModifier* last = &at(head);
+  for (size_t steps = 0; !last->next.null() && steps <= file_.size(); ++steps) last = &at(last->next);
+  last->next = m;
+}
+
 Ref<NiTriShape> Builder::add_shape(Ref<NiNode> parent, std::string name, const Mesh& mesh, const Transform& local) {
   NiNode& par = at(parent);
   size_t n = mesh.positions.size();

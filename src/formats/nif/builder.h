@@ -11,6 +11,7 @@
 #pragma once
 
 #include <optional>
+#include <type_traits>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -72,12 +73,38 @@ struct AlphaSpec {
   bool no_sort = false;
 };
 
+// What add_particles() made: the particle object, its data and the
+// controller, for a caller to fill in further (rates, angles, modifiers).
+struct ParticleRefs {
+  Ref<NiAutoNormalParticles> shape;
+  Ref<NiAutoNormalParticlesData> data;
+  Ref<NiParticleSystemController> controller;
+};
+
 class Builder {
  public:
   explicit Builder(std::string root_name = "Scene Root");
 
   Ref<NiNode> root() const { return Ref<NiNode>(0); }
   Ref<NiNode> add_node(Ref<NiNode> parent, std::string name, const Transform& local = {});
+  // A NiBSParticleNode: its flags say whether the particle controllers
+  // below run on their own (0x20 auto-play) and in which space (0x80 local).
+  Ref<NiNode> add_particle_node(Ref<NiNode> parent, std::string name, uint16_t flags, const Transform& local = {});
+  // A NiAutoNormalParticles with one saved particle per position (vertex i,
+  // age 0, life span 1 s, sizes 1), all of them active, and an active
+  // NiParticleSystemController that emits nothing yet (birth rate 0, use
+  // birth rate set) from `emitter` (the parent when null).
+  ParticleRefs add_particles(Ref<NiNode> parent, std::string name, const std::vector<Vec3>& positions,
+                             const Transform& local = {}, Ref<NiAVObject> emitter = Ref<NiAVObject>());
+  // Appends a modifier (or, for a NiParticleCollider, a collider) to the
+  // controller's chain and points it back at the controller.
+  template <class M>
+  Ref<M> add_particle_modifier(Ref<NiParticleSystemController> controller, std::unique_ptr<M> m) {
+    Ref<M> r = file_.add(std::move(m));
+    chain_modifier(controller, r, std::is_base_of_v<NiParticleCollider, M>);
+    return r;
+  }
+
   // Throws FormatError when the mesh's arrays disagree in length or a
   // triangle names a missing vertex.
   Ref<NiTriShape> add_shape(Ref<NiNode> parent, std::string name, const Mesh& mesh, const Transform& local = {});
@@ -112,6 +139,7 @@ class Builder {
   template <class T>
   T& at(Ref<T> r);
   void attach(Ref<NiAVObject> target, Ref<NiProperty> p);
+  void chain_modifier(Ref<NiParticleSystemController> controller, Ref<NiParticleModifier> m, bool collider);
   Ref<NiSourceTexture> source(const std::string& file);
 
   File file_;

@@ -115,7 +115,7 @@ bool has_marker_string(const File& f, const NiObjectNET& root) {
 
 class Walker {
  public:
-  Walker(const File& f, Model& m) : f_(f), m_(m) {}
+  Walker(const File& f, Model& m) : f_(f), m_(m), objects_(f.size()) {}
 
   void root(int32_t index) {
     const auto* o = dynamic_cast<const NiAVObject*>(f_.block(index));
@@ -126,10 +126,39 @@ class Walker {
     visit(*o, index, local, Inherited{}, {}, 0);
   }
 
+  // After every root: the particle systems, now that every emitter node's
+  // transform is known (an emitter may come after its particles).
+  void particle_systems(float time) {
+    for (const Pending& p : pending_) {
+      const auto& g = static_cast<const NiGeometry&>(*f_.block(p.index));
+      std::optional<ParticleSystemDesc> d = describe_particles(f_, p.index, p.world, p.anim_flags, objects_);
+      if (!d) continue;
+      ParticleShape ps;
+      ps.name = g.name;
+      ps.type = std::string(g.type());
+      ps.block = p.index;
+      ps.data_block = g.data.index;
+      ps.world = p.world;
+      ps.state = render_state(f_, p.props);
+      ps.particles = simulate(*d, time, particle_seed(p.index));
+      ps.system = std::move(*d);
+      m_.particles.push_back(std::move(ps));
+    }
+  }
+
  private:
   struct Billboard {
     bool on = false;
     uint16_t mode = 0;
+    // The flags of the nearest NiBSAnimationNode / NiBSParticleNode above
+    // (OpenMW's animflags: auto-play, local-space particles).
+    uint16_t anim_flags = 0;
+  };
+  struct Pending {
+    int32_t index;
+    Transform world;
+    Inherited props;
+    uint16_t anim_flags;
   };
 
   void child(int32_t index, const Transform& parent, const Inherited& props, Billboard bb, size_t depth) {
@@ -144,9 +173,15 @@ class Walker {
       throw FormatError(fmt::format("node tree deeper than {} levels at {}", File::kMaxNodeDepth, f_.describe(index)));
     if (o.hidden() || dynamic_cast<const RootCollisionNode*>(&o)) return;
     for (const auto& p : o.properties) props.take(f_.get(p));
+    if (auto& slot = objects_[static_cast<size_t>(index)]; !slot) slot = world;
 
     if (const auto* node = dynamic_cast<const NiNode*>(&o)) {
-      if (dynamic_cast<const NiBillboardNode*>(node)) bb = {true, static_cast<uint16_t>((node->flags >> 5) & 3)};
+      if (dynamic_cast<const NiBillboardNode*>(node)) {
+        bb.on = true;
+        bb.mode = static_cast<uint16_t>((node->flags >> 5) & 3);
+      }
+      if (dynamic_cast<const NiBSAnimationNode*>(node) || dynamic_cast<const NiBSParticleNode*>(node))
+        bb.anim_flags = node->flags;
       if (const auto* lod = dynamic_cast<const NiLODNode*>(node)) {
         size_t best = 0;
         for (size_t i = 1; i < lod->ranges.size() && i < node->children.size(); ++i)
@@ -161,6 +196,11 @@ class Walker {
     }
     if (dynamic_cast<const NiTriShape*>(&o) || dynamic_cast<const NiTriStrips*>(&o))
       shape(static_cast<const NiGeometry&>(o), index, world, props, bb);
+    if (dynamic_cast<const NiParticles*>(&o)) {
+      if (pending_.size() >= kMaxModelParticleSystems)
+        too_big(fmt::format("{} particle systems", kMaxModelParticleSystems), index);
+      pending_.push_back({index, world, props, bb.anim_flags});
+    }
   }
 
   [[noreturn]] void too_big(const std::string& limit, int32_t index) const {
@@ -235,14 +275,19 @@ class Walker {
   bool markers_ = false;
   size_t visits_ = 0;
   size_t bytes_ = 0;  // of arrays copied into m_ so far
+  ObjectTransforms objects_;  // model space, per block, first path found
+  std::vector<Pending> pending_;
 };
 
 }  // namespace
 
-Model build_model(const File& file) {
+uint64_t particle_seed(int32_t block) { return 0x6C78'7061'7274'0000ull ^ static_cast<uint32_t>(block); }
+
+Model build_model(const File& file, float time) {
   Model m;
   Walker w(file, m);
   for (int32_t r : file.roots) w.root(r);
+  w.particle_systems(time);
   return m;
 }
 

@@ -12,7 +12,9 @@
 //    nearest level (the child whose range starts closest to 0);
 //  * properties apply to the whole subtree below the object that lists
 //    them; a property of the same type further down replaces it.
-// Particles, lines and lights are not part of this view.
+// Particle systems (NiParticles objects with an active particle controller)
+// come with their render state, their frame and the particles alive at the
+// time asked for (particle_sim.h). Lines and lights are not part of this view.
 #pragma once
 
 #include <cstddef>
@@ -21,6 +23,7 @@
 #include <vector>
 
 #include "formats/nif/math.h"
+#include "formats/nif/particle_sim.h"
 #include "formats/nif/types.h"
 
 namespace lx::nif {
@@ -130,8 +133,21 @@ struct Shape {
   size_t triangle_count() const { return indices.size() / 3; }
 };
 
+// A NiParticles object: its particles are in its own space, `world` takes
+// them to model space.
+struct ParticleShape {
+  std::string name;
+  std::string type;  // "NiAutoNormalParticles", "NiRotatingParticles"
+  int32_t block = -1, data_block = -1;
+  Transform world;
+  RenderState state;
+  ParticleSystemDesc system;        // what simulate() needs, to run it at other times
+  std::vector<Particle> particles;  // alive at build_model's time
+};
+
 struct Model {
   std::vector<Shape> shapes;
+  std::vector<ParticleShape> particles;
   bool editor_markers_hidden = false;  // the root has "MRK"
   // Triangles dropped because they named a vertex that does not exist.
   size_t dropped_triangles = 0;
@@ -146,10 +162,17 @@ struct Model {
 inline constexpr size_t kMaxModelShapes = 1 << 16;
 // Positions, normals, colours, UVs and indices, summed over the shapes.
 inline constexpr size_t kMaxModelBytes = size_t{256} << 20;
+// Particle systems (real models have a handful; each costs a simulation).
+inline constexpr size_t kMaxModelParticleSystems = 64;
+
+// The seed build_model simulates particle object `block` with: fixed per
+// object, so that a model looks the same every time it is built.
+uint64_t particle_seed(int32_t block);
 
 // Throws FormatError when the tree is deeper than File::kMaxNodeDepth (a
 // File read from bytes has been checked for that already), or when the view
-// would hold more than the limits above.
-Model build_model(const File& file);
+// would hold more than the limits above. `time` is the seconds since the
+// model appeared, for its particle systems; nothing else depends on it.
+Model build_model(const File& file, float time = 0);
 
 }  // namespace lx::nif

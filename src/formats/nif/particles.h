@@ -105,7 +105,7 @@ class NiParticleModifier : public Block {
 class NiGravity : public NiParticleModifier {
  public:
   float decay = 0, force = 0;
-  uint32_t field_type = 0;  // 0 point, 1 planar
+  uint32_t field_type = 0;  // 0 wind (a fixed direction), 1 point (a fixed origin)
   Vec3 position, direction;
   LX_NIF_BLOCK(NiGravity);
 };
