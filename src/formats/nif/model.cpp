@@ -6,6 +6,7 @@
 #include "core/strings.h"
 #include "formats/nif/blocks.h"
 #include "formats/nif/file.h"
+#include "formats/nif/pose.h"
 
 namespace lx::nif {
 
@@ -288,6 +289,13 @@ Model build_model(const File& file, float time) {
   Walker w(file, m);
   for (int32_t r : file.roots) w.root(r);
   w.particle_systems(time);
+  // Each shape's controllers at `time`: base shape, UV transform (pose.h).
+  for (Shape& s : m.shapes) {
+    const auto* g = dynamic_cast<const NiGeometry*>(file.block(s.block));
+    if (!g) continue;
+    pose_morph_base(file, *g, s);
+    pose_uv(file, *g, time, s);
+  }
   return m;
 }
 

@@ -127,7 +127,11 @@ struct Shape {
   std::vector<std::vector<TexCoord>> uv_sets;  // each one per position
   std::vector<uint32_t> indices;      // three per triangle, counter-clockwise front
   RenderState state;
-  bool skinned = false;      // positions are the bind pose
+  // Positions as stored, under the shape's own transform: where the
+  // modeller left the mesh. Posing through the bones (bone · skin-to-bone)
+  // puts 52 of OAAB's 53 skinned models 5 to 175 units away from that, so it
+  // waits for a check against OpenMW's own render of a skinned model.
+  bool skinned = false;
   bool billboard = false;    // under a NiBillboardNode
   uint16_t billboard_mode = 0;  // (flags >> 5) & 3 of that node
   size_t triangle_count() const { return indices.size() / 3; }
