@@ -3,6 +3,8 @@
 // side with their difference (--renderer compare). The renderers see only
 // the scene; this file is where TES3 data, the camera and the PNG writer meet
 // them.
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -23,6 +25,7 @@
 #include "raster/renderer.h"
 #include "raster/window.h"
 #include "scene/camera.h"
+#include "scene/particles.h"
 #include "tes3/cell_builder.h"
 #include "tes3/model_view.h"
 #include "tes3/textures.h"
@@ -72,13 +75,37 @@ nlohmann::json trace_stats_json(const trace::TraceStats& s) {
           {"samples_per_pixel", s.samples_per_pixel}};
 }
 
-raster::Image rasterize(const scene::Scene& s, const scene::Camera& cam, const raster::RasterOptions& o, Context& ctx,
-                        nlohmann::json& report) {
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The first frame, then `warm` more with the same camera (programs and
+// textures resident), whose median is the warm frame time.
+raster::Image rasterize(const scene::Scene& s, const scene::Camera& cam, const raster::RasterOptions& o, int warm,
+                        Context& ctx, nlohmann::json& report) {
+  auto t0 = std::chrono::steady_clock::now();
   auto gl = raster::Context::headless();
+  double context_ms = ms_since(t0);
   raster::Renderer r(*gl, s, tes3::texture_decoder());
   raster::Image img = r.render(cam, o);
   for (const auto& w : r.warnings()) ctx.warn("raster: " + w);
-  report["raster"] = raster_stats_json(r.stats(), *gl);
+  const raster::RenderStats& st = r.stats();
+  report["raster"] = raster_stats_json(st, *gl);
+  report["first_frame"]["context_ms"] = context_ms;
+  report["first_frame"]["textures_and_meshes_ms"] = st.setup_ms;
+  report["first_frame"]["programs_ms"] = st.programs_ms;
+  report["first_frame"]["drawing_ms"] = st.frame_ms - st.programs_ms;
+  report["first_frame"]["readback_ms"] = st.readback_ms;
+  if (warm > 0) {
+    std::vector<double> times;
+    for (int i = 0; i < warm; ++i) {
+      r.draw(cam, o);
+      times.push_back(r.stats().frame_ms);
+    }
+    std::sort(times.begin(), times.end());
+    report["raster"]["warm_frames"] = warm;
+    report["raster"]["warm_frame_ms"] = times[times.size() / 2];
+  }
   return img;
 }
 
@@ -160,18 +187,24 @@ void run_render(RenderArgs& a, Context& ctx) {
   std::unique_ptr<tes3::ModelLibrary> library;
   scene::Scene s;
   nlohmann::json missing_json;
+  auto t_load = std::chrono::steady_clock::now();
+  double load_ms = 0;
   if (c.model.empty()) {
     lw = load_world(a.data, ctx);
+    load_ms = ms_since(t_load);
     library = std::make_unique<tes3::ModelLibrary>(*lw.vfs);
     tes3::BuildReport build;
-    s = tes3::build_cell(*lw.world, *lw.vfs, *library, cell_spec(a.cell, lw), a.cell.build, build);
+    tes3::BuildOptions bo = a.cell.build;
+    bo.time = c.time;
+    s = tes3::build_cell(*lw.world, *lw.vfs, *library, cell_spec(a.cell, lw), bo, build);
     report_missing(build, ctx);
     missing_json = scene_summary(s, build, lw.encoding)["missing"];
   } else {
     std::string path = model_source(a, ctx, lw.vfs);
+    load_ms = ms_since(t_load);
     library = std::make_unique<tes3::ModelLibrary>(*lw.vfs);
     tes3::ModelViewReport mv;
-    s = tes3::build_model_scene(*lw.vfs, *library, path, mv);
+    s = tes3::build_model_scene(*lw.vfs, *library, path, mv, c.time);
     missing_json = nlohmann::json::array();
     if (!mv.error.empty()) {
       ctx.err << "lx: " << mv.error << "\n";
@@ -184,6 +217,7 @@ void run_render(RenderArgs& a, Context& ctx) {
     }
   }
 
+  double build_ms = ms_since(t_load) - load_ms;
   if (c.no_fog) s.environment.fog = false;  // the tracer has no switch of its own: the scene is the one truth
   scene::Framing framing;
   scene::Camera cam;
@@ -194,6 +228,9 @@ void run_render(RenderArgs& a, Context& ctx) {
     cam = choose_camera(s, c, &framing);
   }
   if (!c.model.empty()) tes3::light_from_camera(s, cam);
+  // Particles become quads facing this camera (both renderers draw them
+  // as ordinary geometry; the --window view keeps this orientation).
+  size_t particle_quads = scene::bake_particles(s, cam);
   raster::RasterOptions ro = raster_options(c);
   trace::TraceOptions to = trace_options(c);
 
@@ -204,11 +241,16 @@ void run_render(RenderArgs& a, Context& ctx) {
   report["height"] = c.height;
   report["lights"] = s.lights.size();
   report["instances"] = s.instances.size();
+  report["particles"] = particle_quads;
+  report["time"] = c.time;
   report["camera"] = {{"position", {cam.position.x, cam.position.y, cam.position.z}},
                       {"target", {cam.target.x, cam.target.y, cam.target.z}},
                       {"fov", cam.fov_degrees},
                       {"orthographic", cam.orthographic}};
   report["missing"] = missing_json;
+  // The first frame from the start: plugins and archives indexed, the scene
+  // built (every model parsed), then the renderer's parts (below).
+  report["first_frame"] = {{"load_ms", load_ms}, {"scene_build_ms", build_ms}};
   report["view"] = {{"shows", framing.description}, {"cluster", framing.cluster}};
   if (framing.total) {
     report["view"]["objects"] = framing.objects;
@@ -222,7 +264,7 @@ void run_render(RenderArgs& a, Context& ctx) {
 
   std::string summary;
   if (c.renderer == "raster") {
-    raster::Image img = rasterize(s, cam, ro, ctx, report);
+    raster::Image img = rasterize(s, cam, ro, c.warm_frames, ctx, report);
     write_png(c.out, img.width, img.height, img.pixels);
     // A one-off frame: its time is mostly the shader programs it compiled.
     summary = fmt::format("frame {:.0f} ms with {} shader programs compiled, {} draws, {} on {}",
@@ -235,7 +277,7 @@ void run_render(RenderArgs& a, Context& ctx) {
     if (!c.exr.empty()) trace::write_exr(c.exr, r.color);
     summary = fmt::format("{:.2f} s, {:.2f} Mrays/s", r.stats.seconds, r.stats.rays_per_second() / 1e6);
   } else {
-    raster::Image ri = rasterize(s, cam, ro, ctx, report);
+    raster::Image ri = rasterize(s, cam, ro, c.warm_frames, ctx, report);
     trace::TraceResult tr = trace_scene(s, cam, to, "", ctx, report);
     raster::Image ti(uint32_t(tr.color.width), uint32_t(tr.color.height));
     ti.pixels = tr.rgba8;

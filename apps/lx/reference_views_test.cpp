@@ -1,7 +1,9 @@
 // lxengine against a real engine: the three views of OAAB's showcase cells
 // that OpenMW 0.47 drew (realdata mods/reference_openmw: images, cameras and
 // how they were made), rendered by lx render at the same camera, size and
-// field of view with every light on, and held to OpenMW's image by the mean
+// field of view with every light on, 25 s after the cell loaded (when the
+// images were taken: particle systems have reached their steady state), and
+// held to OpenMW's image by the mean
 // absolute difference per channel (0-255). The bounds are today's figures
 // with a margin for llvmpipe builds; a lost light, texture or model class
 // moves them by far more (a lit scene with other lighting rules differs by
@@ -44,7 +46,7 @@ std::string point(const nlohmann::json& p) {
 // see docs/PERFORMANCE.md's reference view table for the figures.
 const std::map<std::string, double> kBound = {
     {"oaab_oblivion_O1", 1.5},
-    {"oaab_water_W1", 12.5},
+    {"oaab_water_W1", 10.5},  // 11.37 before particle systems were drawn
     {"oaab_dwemer_D1", 5.0},
 };
 
@@ -66,8 +68,8 @@ TEST(ReferenceViews, OaabShowcaseCellsLookAsOpenMwDrawsThem) {
                                       "OAAB_Cells.ESP", "--cell", v["cell"], "--camera", point(v["eye"]), "--look-at",
                                       point(v["look_at"]), "--fov", fmt::format("{}", v["vertical_fov_deg"].get<double>()),
                                       "--width", std::to_string(v["width"].get<int>()), "--height",
-                                      std::to_string(v["height"].get<int>()), "--light-mode", "all", "--out",
-                                      out.string()});
+                                      std::to_string(v["height"].get<int>()), "--light-mode", "all", "--time",
+                                      "25", "--out", out.string()});
     // Exit 1 is expected: Morrowind.esm is absent, so models and textures are missing.
     ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
     ASSERT_TRUE(fs::exists(out)) << r.err;

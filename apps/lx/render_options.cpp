@@ -25,6 +25,10 @@ void add_render_options(CLI::App* cmd, RenderChoices& c) {
   cmd->add_option("--model", c.model,
                   "One model instead of a cell, lit as NifSkope lights it: a path the data resolves "
                   "(meshes\\x.nif) or a file");
+  cmd->add_option("--time", c.time,
+                  "Seconds since the cell (or --model) loaded: the moment NIF particle systems are shown at "
+                  "(0: their saved state)")
+      ->check(CLI::Range(0.0f, 1e6f));
   cmd->add_option("--attenuation", c.attenuation, "vanilla (Morrowind), openmw or physical");
   cmd->add_option("--light-mode", c.light_mode, "all, per-object (OpenMW's choice) or nearest-camera (the original engine's)");
   cmd->add_option("--max-lights", c.max_lights, "Lights per object in per-object and nearest-camera modes")
@@ -36,6 +40,8 @@ void add_render_options(CLI::App* cmd, RenderChoices& c) {
   cmd->add_option("--debug-radius", c.debug_radius, "Radius of the --debug-lights balls, world units")
       ->check(CLI::Range(0.1f, 10000.0f))->group(r);
   cmd->add_flag("--glow", c.glow, "A soft halo around each light")->group(r);
+  cmd->add_option("--frames", c.warm_frames, "Draw this many more frames after the first and report the median (warm) frame time")
+      ->check(CLI::Range(0, 10000))->group(r);
   cmd->add_option("--anisotropy", c.anisotropy, "Anisotropic filtering, 1 (off) to the driver's limit")
       ->check(CLI::Range(1.0f, 16.0f))->group(r);
   auto* t = "Ray tracer";

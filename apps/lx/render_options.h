@@ -26,6 +26,7 @@ struct RenderChoices {
   std::optional<float> fov;         // vertical, degrees
   std::string view = "auto";        // auto | top
   std::string model;                // one model instead of a cell (a VFS path or a file)
+  float time = 0;                   // seconds since the cell (or model) loaded: where particle systems are
   // Light model (both renderers).
   std::string attenuation = "vanilla";
   std::string light_mode = "all";
@@ -37,6 +38,7 @@ struct RenderChoices {
   float debug_radius = 12.0f;  // world units
   bool glow = false;
   float anisotropy = 8.0f;
+  int warm_frames = 0;  // --frames: more frames after the first, timed (median in --json)
   // Ray tracer.
   std::string shadows = "soft";
   std::string area_mode = "area";

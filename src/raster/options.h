@@ -48,6 +48,13 @@ struct RasterOptions {
 struct RenderStats {
   double frame_ms = 0.0;     // last frame: drawing until glFinish returned
   double readback_ms = 0.0;  // last render(): resolve and glReadPixels
+  // Where a first frame's time goes: meshes uploaded and textures decoded
+  // and uploaded (in total, mostly when the renderer is made), and the
+  // programs compiled and linked during the last frame (part of frame_ms;
+  // llvmpipe compiles a program's code at its first draw, so some of that
+  // stays in the drawing).
+  double setup_ms = 0.0;
+  double programs_ms = 0.0;
   size_t frames = 0;
   size_t draw_calls = 0;     // last frame
   size_t instances_culled = 0;  // last frame, by the frustum

@@ -61,6 +61,12 @@ void Renderer::Impl::sync_scene() {
   if (instances.size() == scene.instances.size() && meshes.size() == scene.meshes.size() &&
       materials.size() == scene.materials.size())
     return;
+  auto t0 = std::chrono::steady_clock::now();
+  struct AddTime {
+    double& to;
+    std::chrono::steady_clock::time_point t0;
+    ~AddTime() { to += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); }
+  } add{stats.setup_ms, t0};
   for (size_t i = meshes.size(); i < scene.meshes.size(); ++i) {
     meshes.emplace_back();
     upload_mesh(i);

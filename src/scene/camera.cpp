@@ -194,7 +194,7 @@ Camera frame_object(const Scene& scene, float aspect, float fov) {
   float half = glm::radians(fov) * 0.5f;
   float half_h = std::atan(std::tan(half) * std::min(aspect, 1.0f));
   float dist = radius / std::sin(std::min(half, half_h)) * 1.05f;
-  glm::vec3 dir = glm::normalize(glm::vec3(0.35f, -1.0f, 0.4f));
+  glm::vec3 dir = glm::normalize(glm::vec3(-0.35f, 1.0f, 0.4f));
   Camera c = look_at(scene, b.center() + dir * dist, b.center(), fov);
   c.near_plane = std::max(dist - radius * 1.5f, dist * 0.01f);
   c.far_plane = dist + radius * 2.0f;

@@ -31,9 +31,10 @@ struct Framing {
 inline constexpr float kClusterSpan = 8192.0f;
 Camera frame_camera(const Scene& scene, View view, float aspect, Framing* framing = nullptr);
 
-// One object seen as a model viewer shows it: from the front (looking
-// north, +Y), a little to the right and above, far enough back for its
-// bounding sphere to fill most of the view.
+// One object seen as a model viewer shows it: from its front (Morrowind's
+// models face +Y, so from the north looking south), a little to the side
+// and above, far enough back for its bounding sphere to fill most of the
+// view.
 Camera frame_object(const Scene& scene, float aspect, float fov_degrees = 45.0f);
 
 // A perspective camera at `eye` looking at `target`, with near and far

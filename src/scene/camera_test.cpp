@@ -119,7 +119,7 @@ namespace {
 TEST(Camera, AnObjectIsSeenWholeFromTheFront) {
   Scene s = room(true);
   Camera c = frame_object(s, 4.0f / 3.0f);
-  EXPECT_LT(c.position.y, 0.0f);       // south of it, looking north
+  EXPECT_GT(c.position.y, 1536.0f);    // north of it (models face +Y), looking south
   EXPECT_GT(c.position.z, 512.0f);     // and above
   Bounds b = s.bounds();
   for (int k = 0; k < 8; ++k) {
