@@ -10,6 +10,8 @@
 #include "formats/nif/keyframe_eval.h"
 #include "formats/nif/particle_sim.h"
 
+#include "core/splitmix.h"
+
 namespace lx::nif {
 
 float controller_time(uint16_t flags, float frequency, float phase, float start, float stop, float t) {
@@ -34,21 +36,16 @@ float controller_time(uint16_t flags, float frequency, float phase, float start,
 
 namespace {
 
-// SplitMix64: small, and the same sequence on every platform and thread.
+// The same sequence on every platform and thread (core/splitmix.h).
 class Rng {
  public:
-  explicit Rng(uint64_t seed) : s_(seed) {}
-  uint64_t next() {
-    uint64_t z = (s_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
+  explicit Rng(uint64_t seed) : g_(seed) {}
+  uint64_t next() { return g_.next(); }
   // 0..1 with both ends possible, like OpenMW's rollClosedProbability.
-  float closed() { return static_cast<float>(next() >> 40) / static_cast<float>((1u << 24) - 1); }
+  float closed() { return static_cast<float>(g_.bits24()) / static_cast<float>((1u << 24) - 1); }
 
  private:
-  uint64_t s_;
+  SplitMix64 g_;
 };
 
 struct Live {
