@@ -36,6 +36,8 @@ nlohmann::json scene_summary(const scene::Scene& s, const tes3::BuildReport& rep
                        {"error", m.error}});
   for (const auto& [t, n] : report.missing_textures)
     missing.push_back({{"kind", "texture"}, {"path", t}, {"cell", to_utf8(report.cell, cp)}, {"uses", n}});
+  for (const auto& [id, n] : report.unresolved_ids)
+    missing.push_back({{"kind", "record"}, {"id", to_utf8(id, cp)}, {"cell", to_utf8(report.cell, cp)}, {"references", n}});
   j["missing"] = std::move(missing);
   return j;
 }

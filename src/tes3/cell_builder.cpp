@@ -106,6 +106,7 @@ struct Builder {
     auto base = world.find_object(ref.id);
     if (!base) {
       ++report.skipped;
+      ++report.unresolved_ids[to_lower(ref.id)];
       report.warnings.push_back(fmt::format("{}: reference {} names '{}', which no loaded plugin defines",
                                             cell_label, ref.ref_num.index, printable(ref.id)));
       return;

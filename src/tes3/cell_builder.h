@@ -50,6 +50,7 @@ struct BuildReport {
   size_t skipped = 0;     // markers, NPCs without a model, deleted bases
   std::vector<MissingModel> missing_models;
   std::map<std::string, size_t> missing_textures;  // texture -> uses
+  std::map<std::string, size_t> unresolved_ids;    // lower-case ID no plugin defines -> references
   std::vector<std::string> warnings;
 };
 

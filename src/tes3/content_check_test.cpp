@@ -329,6 +329,11 @@ TEST(ContentCheckRealMods, EveryOaabCellBuildsWithWhatTheCheckFinds) {
     BuildReport report;
     scene::Scene s = build_cell(*o.world, *o.vfs, *o.models, CellSpec::parse(cc.label), {}, report);
     EXPECT_EQ(report.references + report.skipped, cc.references);
+    // What the build dropped, lx scene --json says: every unresolved ID but
+    // the markers the game never draws (which the build skips unread).
+    std::map<std::string, size_t> unresolved = cc.unresolved_ids;
+    for (const char* marker : {"prisonmarker", "divinemarker", "templemarker", "northmarker"}) unresolved.erase(marker);
+    EXPECT_EQ(report.unresolved_ids, unresolved);
     std::set<std::string> built_missing, checked_missing;
     for (const auto& m : report.missing_models) built_missing.insert(m.path);
     for (const auto& m : cc.models)
