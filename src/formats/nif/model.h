@@ -127,10 +127,11 @@ struct Shape {
   std::vector<std::vector<TexCoord>> uv_sets;  // each one per position
   std::vector<uint32_t> indices;      // three per triangle, counter-clockwise front
   RenderState state;
-  // Positions as stored, under the shape's own transform: where the
-  // modeller left the mesh. Posing through the bones (bone · skin-to-bone)
-  // puts 52 of OAAB's 53 skinned models 5 to 175 units away from that, so it
-  // waits for a check against OpenMW's own render of a skinned model.
+  // The bind pose: the positions as stored, under the shape's own
+  // transform (NiSkinData's skin-to-bone transforms are relative to them).
+  // The file's own bones are often not at the bind pose: summing
+  // bone · skin-to-bone over them, as OpenMW's RigGeometry does for an
+  // animated actor, puts 52 of OAAB's 53 skinned models 5 to 175 units away.
   bool skinned = false;
   bool billboard = false;    // under a NiBillboardNode
   uint16_t billboard_mode = 0;  // (flags >> 5) & 3 of that node
