@@ -186,7 +186,7 @@ void run_render(RenderArgs& a, Context& ctx) {
   LoadedWorld lw;
   std::unique_ptr<tes3::ModelLibrary> library;
   scene::Scene s;
-  nlohmann::json missing_json;
+  nlohmann::json missing;
   auto t_load = std::chrono::steady_clock::now();
   double load_ms = 0;
   if (c.model.empty()) {
@@ -198,22 +198,22 @@ void run_render(RenderArgs& a, Context& ctx) {
     bo.time = c.time;
     s = tes3::build_cell(*lw.world, *lw.vfs, *library, cell_spec(a.cell, lw), bo, build);
     report_missing(build, ctx);
-    missing_json = scene_summary(s, build, lw.encoding)["missing"];
+    missing = missing_json(build, lw.encoding);
   } else {
     std::string path = model_source(a, ctx, lw.vfs);
     load_ms = ms_since(t_load);
     library = std::make_unique<tes3::ModelLibrary>(*lw.vfs);
     tes3::ModelViewReport mv;
     s = tes3::build_model_scene(*lw.vfs, *library, path, mv, c.time);
-    missing_json = nlohmann::json::array();
+    missing = nlohmann::json::array();
     if (!mv.error.empty()) {
       ctx.err << "lx: " << mv.error << "\n";
       ctx.status = 1;
-      missing_json.push_back({{"kind", "model"}, {"path", mv.model}, {"error", mv.error}});
+      missing.push_back({{"kind", "model"}, {"path", mv.model}, {"error", mv.error}});
     }
     for (const auto& [t, n] : mv.missing_textures) {
       ctx.warn(fmt::format("{}: texture {} missing ({} use{})", mv.model, t, n, n == 1 ? "" : "s"));
-      missing_json.push_back({{"kind", "texture"}, {"path", t}, {"uses", n}});
+      missing.push_back({{"kind", "texture"}, {"path", t}, {"uses", n}});
     }
   }
 
@@ -247,7 +247,7 @@ void run_render(RenderArgs& a, Context& ctx) {
                       {"target", {cam.target.x, cam.target.y, cam.target.z}},
                       {"fov", cam.fov_degrees},
                       {"orthographic", cam.orthographic}};
-  report["missing"] = missing_json;
+  report["missing"] = missing;
   // The first frame from the start: plugins and archives indexed, the scene
   // built (every model parsed), then the renderer's parts (below).
   report["first_frame"] = {{"load_ms", load_ms}, {"scene_build_ms", build_ms}};

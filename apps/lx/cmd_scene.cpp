@@ -9,6 +9,18 @@
 
 namespace lx::cli {
 
+nlohmann::json missing_json(const tes3::BuildReport& report, CodePage cp) {
+  nlohmann::json missing = nlohmann::json::array();
+  for (const auto& m : report.missing_models)
+    missing.push_back({{"kind", "model"}, {"path", m.path}, {"cell", to_utf8(m.cell, cp)}, {"references", m.references},
+                       {"error", m.error}});
+  for (const auto& [t, n] : report.missing_textures)
+    missing.push_back({{"kind", "texture"}, {"path", t}, {"cell", to_utf8(report.cell, cp)}, {"uses", n}});
+  for (const auto& [id, n] : report.unresolved_ids)
+    missing.push_back({{"kind", "record"}, {"id", to_utf8(id, cp)}, {"cell", to_utf8(report.cell, cp)}, {"references", n}});
+  return missing;
+}
+
 nlohmann::json scene_summary(const scene::Scene& s, const tes3::BuildReport& report, CodePage cp) {
   nlohmann::json j;
   j["cell"] = to_utf8(s.name, cp);
@@ -30,15 +42,7 @@ nlohmann::json scene_summary(const scene::Scene& s, const tes3::BuildReport& rep
     j["bounds"] = {{"min", {b.min.x, b.min.y, b.min.z}}, {"max", {b.max.x, b.max.y, b.max.z}}};
   j["references"] = report.references;
   j["skipped"] = report.skipped;
-  nlohmann::json missing = nlohmann::json::array();
-  for (const auto& m : report.missing_models)
-    missing.push_back({{"kind", "model"}, {"path", m.path}, {"cell", to_utf8(m.cell, cp)}, {"references", m.references},
-                       {"error", m.error}});
-  for (const auto& [t, n] : report.missing_textures)
-    missing.push_back({{"kind", "texture"}, {"path", t}, {"cell", to_utf8(report.cell, cp)}, {"uses", n}});
-  for (const auto& [id, n] : report.unresolved_ids)
-    missing.push_back({{"kind", "record"}, {"id", to_utf8(id, cp)}, {"cell", to_utf8(report.cell, cp)}, {"references", n}});
-  j["missing"] = std::move(missing);
+  j["missing"] = missing_json(report, cp);
   return j;
 }
 

@@ -22,6 +22,8 @@ tes3::CellSpec cell_spec(const CellOptions& o, const LoadedWorld& lw);
 // Warnings for what a build could not find (models, textures) and its own
 // warnings; lx scene and lx render print them alike (cmd_scene.cpp).
 void report_missing(const tes3::BuildReport& report, Context& ctx);
+// What a build could not place: models, textures and records, as JSON entries.
+nlohmann::json missing_json(const tes3::BuildReport& report, CodePage cp);
 // lx scene's summary of a built cell (counts, bounds, "missing" entries).
 nlohmann::json scene_summary(const scene::Scene& s, const tes3::BuildReport& report, CodePage cp);
 

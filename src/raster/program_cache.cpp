@@ -1,5 +1,6 @@
 #include "raster/program_cache.h"
 
+#include <chrono>
 #include <vector>
 
 #include "core/error.h"
@@ -37,6 +38,12 @@ Program& ProgramCache::get(const FeatureKey& key, size_t* built) {
   uint64_t bits = key.bits();
   if (auto it = programs_.find(bits); it != programs_.end()) return *it->second;
 
+  auto t0 = std::chrono::steady_clock::now();
+  struct AddTime {  // on every way out, a driver error included
+    double& to;
+    std::chrono::steady_clock::time_point t0;
+    ~AddTime() { to += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); }
+  } add{build_ms_, t0};
   ShaderSource src = compose_shader(key, limits_);
   GLuint vs = compile(GL_VERTEX_SHADER, src.vertex, key);
   GLuint fs = 0;

@@ -39,11 +39,14 @@ class ProgramCache {
   // when it had to be. Throws lx::Error with the driver's log and the key.
   Program& get(const FeatureKey& key, size_t* built = nullptr);
   size_t size() const { return programs_.size(); }
+  // Milliseconds spent composing, compiling and linking, in total.
+  double build_ms() const { return build_ms_; }
   const ShaderLimits& limits() const { return limits_; }
 
  private:
   ShaderLimits limits_;
   std::unordered_map<uint64_t, std::unique_ptr<Program>> programs_;
+  double build_ms_ = 0.0;
 };
 
 }  // namespace lx::raster

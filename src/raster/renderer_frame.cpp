@@ -115,7 +115,7 @@ void Renderer::Impl::draw(const scene::Camera& camera, const RasterOptions& o) {
   stats.grid_draws = 0;
   cell_ranges.clear();
   size_t built = 0;
-  double programs_ms = 0.0;
+  double programs_before = res.programs.build_ms();
   for (size_t i = 0; i < scene.instances.size(); ++i) {
     const InstanceState& is = instances[i];
     if (!is.ok) continue;
@@ -142,17 +142,13 @@ void Renderer::Impl::draw(const scene::Camera& camera, const RasterOptions& o) {
       key.light_loop = LightLoop::All;
       key.debug_dropped = false;  // an unlit object uses no lights, so drops none
     }
-    size_t before = built;
-    auto tp = std::chrono::steady_clock::now();
     item.program = &res.programs.get(key, &built);
-    if (built != before)
-      programs_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tp).count();
     glm::vec4 centre = view * glm::vec4(world.center(), 1.0f);
     item.depth = -centre.z;
     items.push_back(item);
   }
   stats.programs_built += built;
-  stats.programs_ms = programs_ms;
+  stats.programs_ms = res.programs.build_ms() - programs_before;
   upload_light_lists(caps.uniform_buffer_offset_alignment);
   stats.programs_cached = res.programs.size();
 

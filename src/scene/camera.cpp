@@ -41,14 +41,17 @@ bool overlay(const Instance& i) { return i.overlay_of >= 0; }
 
 // Placed objects: instances that share a source and a transform are the
 // shapes of one model.
+using ObjectKey = std::pair<std::string, std::array<float, 16>>;
+ObjectKey object_key(const Instance& i) {
+  std::array<float, 16> m;
+  for (int k = 0; k < 16; ++k) m[k] = i.transform[k / 4][k % 4];
+  return {i.source, m};
+}
+
 size_t count_objects(const Scene& scene) {
-  std::set<std::pair<std::string, std::array<float, 16>>> seen;
-  for (const Instance& i : scene.instances) {
-    if (overlay(i)) continue;
-    std::array<float, 16> m;
-    for (int k = 0; k < 16; ++k) m[k] = i.transform[k / 4][k % 4];
-    seen.insert({i.source, m});
-  }
+  std::set<ObjectKey> seen;
+  for (const Instance& i : scene.instances)
+    if (!overlay(i)) seen.insert(object_key(i));
   return seen.size();
 }
 
@@ -69,16 +72,14 @@ Framing densest_cluster(const Scene& scene) {
   // One item per placed object: a model's shapes are instances with the
   // same source and transform.
   std::vector<Item> items;
-  std::map<std::pair<std::string, std::array<float, 16>>, size_t> objects;
+  std::map<ObjectKey, size_t> objects;
   for (const Instance& i : scene.instances) {
     if (overlay(i) || i.mesh < 0 || static_cast<size_t>(i.mesh) >= scene.meshes.size()) continue;
     Bounds b = scene.meshes[static_cast<size_t>(i.mesh)].bounds.transformed(i.transform);
     if (b.empty()) continue;
     glm::vec3 e = b.extent();
     if (std::max(e.x, e.y) > 2.0f * kReach) continue;
-    std::array<float, 16> m;
-    for (int k = 0; k < 16; ++k) m[k] = i.transform[k / 4][k % 4];
-    auto [it, fresh] = objects.try_emplace({i.source, m}, items.size());
+    auto [it, fresh] = objects.try_emplace(object_key(i), items.size());
     if (fresh)
       items.push_back({b, {}, i.placeholder ? 0.25f : 1.0f});
     else

@@ -73,9 +73,10 @@ CellRefs scan_refs(const World& world, const MergedCell& cell) {
   return out;
 }
 
-// Reads every model once, on several threads; the library keeps them.
-size_t parse_all(const std::set<std::string>& paths, const vfs::Vfs& vfs, ModelLibrary& models,
-                 const CheckOptions& options) {
+// Reads every model there is once, on several threads; the library keeps
+// them. Returns the paths that exist.
+std::set<std::string> parse_all(const std::set<std::string>& paths, const vfs::Vfs& vfs, ModelLibrary& models,
+                                const CheckOptions& options) {
   std::vector<std::string> todo;
   for (const std::string& p : paths)
     if (vfs.exists(p)) todo.push_back(p);
@@ -94,7 +95,7 @@ size_t parse_all(const std::set<std::string>& paths, const vfs::Vfs& vfs, ModelL
     for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
     work();
   }
-  return todo.size();
+  return {todo.begin(), todo.end()};
 }
 
 // The terrain's VTEX indices through the LTEX records of the LAND's own
@@ -135,7 +136,8 @@ ContentCheck check_content(const World& world, const vfs::Vfs& vfs, ModelLibrary
     scanned.push_back(scan_refs(world, *c));
     for (const auto& [p, n] : scanned.back().model_refs) paths.insert(p);
   }
-  out.models_read = parse_all(paths, vfs, models, options);
+  const std::set<std::string> present = parse_all(paths, vfs, models, options);
+  out.models_read = present.size();
 
   std::map<std::string, std::optional<std::string>> resolved;  // texture name -> path, looked up once
   for (CellRefs& s : scanned) {
@@ -144,7 +146,7 @@ ContentCheck check_content(const World& world, const vfs::Vfs& vfs, ModelLibrary
       ModelCheck m;
       m.path = path;
       m.references = n;
-      m.present = vfs.exists(path);
+      m.present = present.count(path) != 0;
       if (m.present) {
         std::shared_ptr<const ParsedModel> pm = models.get(path);
         m.error = pm->error;

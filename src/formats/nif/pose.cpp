@@ -7,6 +7,7 @@
 #include "formats/nif/file.h"
 #include "formats/nif/keyframe_eval.h"
 #include "formats/nif/model.h"
+#include "formats/nif/particle_sim.h"  // controller_time
 
 namespace lx::nif {
 
@@ -24,31 +25,6 @@ const C* find_controller(const File& f, const NiObjectNET& o) {
     c = tc->next;
   }
   return nullptr;
-}
-
-// A controller's input time: frequency and phase, then the cycle mode
-// outside [start, stop] (flags bits 1-2: 0 cycle, 1 reverse, 2 clamp), as
-// OpenMW's ControllerFunction.
-float controller_time(const NiTimeController& c, float t) {
-  float time = c.frequency * t + c.phase;
-  float start = c.start_time, stop = c.stop_time;
-  if (!std::isfinite(time)) return start;
-  if (time >= start && time <= stop) return time;
-  float delta = stop - start;
-  switch ((c.flags >> 1) & 3) {
-    case 0: {
-      if (!(delta > 0)) return start;
-      float cycles = (time - start) / delta;
-      return start + (cycles - std::floor(cycles)) * delta;
-    }
-    case 1: {
-      if (!(delta > 0)) return start;
-      float cycles = (time - start) / delta;
-      float rem = (cycles - std::floor(cycles)) * delta;
-      return static_cast<long long>(std::fabs(std::floor(cycles))) % 2 == 0 ? start + rem : stop - rem;
-    }
-    default: return std::min(stop, std::max(start, time));
-  }
 }
 
 }  // namespace
@@ -69,7 +45,7 @@ bool pose_uv(const File& f, const NiGeometry& g, float time, Shape& s) {
   if (!c) return false;
   const NiUVData* d = f.get(c->data);
   if (!d) return false;
-  float t = controller_time(*c, time);
+  float t = controller_time(c->flags, c->frequency, c->phase, c->start_time, c->stop_time, time);
   float v[4] = {0, 0, 1, 1};  // u offset, v offset, u tiling, v tiling
   for (int k = 0; k < 4; ++k)
     if (auto x = evaluate(d->groups[k], t); x && std::isfinite(*x)) v[k] = *x;
