@@ -4,8 +4,8 @@ file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER cli_srcs EXCLUDE REGEX "(_test|main)\\.cpp$")
 add_library(lx_cli STATIC ${cli_srcs})
 target_include_directories(lx_cli PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/apps)
-target_compile_definitions(lx_cli PRIVATE LX_DEFAULT_SAMPLE_DIR="${CMAKE_BINARY_DIR}/sample")
-target_link_libraries(lx_cli PUBLIC lx_raster lx_trace lx_tes3 lx_sample lx_vfs lx_formats lx_core CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+target_compile_definitions(lx_cli PRIVATE LX_DEFAULT_SAMPLE_DIR="${CMAKE_BINARY_DIR}/sample" LX_VERSION="${PROJECT_VERSION}")
+target_link_libraries(lx_cli PUBLIC lx_raster lx_trace lx_gltf lx_tes3 lx_sample lx_vfs lx_formats lx_core CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 
 # CLI11 and nlohmann_json dominate the compile time of every command file.
 target_precompile_headers(lx_cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp>)

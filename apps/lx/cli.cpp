@@ -32,6 +32,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   add_cells(app, ctx);
   add_scene(app, ctx);
   add_render(app, ctx);
+  add_export(app, ctx);
   add_check(app, ctx);
 
   try {

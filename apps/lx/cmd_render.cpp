@@ -151,73 +151,17 @@ std::vector<uint8_t> side_by_side(const raster::Image& a, const raster::Image& b
   return out;
 }
 
-// --model: the VFS the data options give, or, without any, one whose data
-// folder holds the file (the folder above its meshes\ folder, so that its
-// textures resolve as in a game's data). Returns the VFS path to show.
-std::string model_source(const RenderArgs& a, Context& ctx, std::unique_ptr<vfs::Vfs>& out) {
-  std::filesystem::path file(a.choices.model);
-  bool on_disk = std::filesystem::is_regular_file(file);
-  DataOptions data = a.data;
-  std::string vfs_path = a.choices.model;
-  if (on_disk) {
-    std::filesystem::path abs = std::filesystem::absolute(file).lexically_normal();
-    std::filesystem::path root = abs.parent_path();
-    for (std::filesystem::path p = abs.parent_path(); p.has_parent_path() && p != p.parent_path(); p = p.parent_path())
-      if (iequals(p.filename().string(), "meshes")) {
-        root = p.parent_path();
-        break;
-      }
-    data.data.push_back(root.string());  // last, so that it wins
-    vfs_path = std::filesystem::relative(abs, root).string();
-  } else if (no_data_options(data)) {
-    throw Error(fmt::format("lx render: --model '{}' is not a file; give data options to look it up in", vfs_path));
-  }
-  out = std::make_unique<vfs::Vfs>(build_vfs(data, ctx));
-  return vfs_path;
-}
-
 void run_render(RenderArgs& a, Context& ctx) {
   const RenderChoices& c = a.choices;
   if (c.out.empty() && !c.window) throw Error("lx render: --out FILE.png is required (or --window)");
   if (c.window && c.renderer != "raster") throw Error("lx render: --window shows the rasterizer only");
   if (!c.exr.empty() && c.renderer == "raster") throw Error("lx render: --exr needs --renderer trace or compare");
-  if (!c.model.empty() && !a.cell.cell.empty()) throw Error("lx render: --model and --cell go apart");
 
-  LoadedWorld lw;
-  std::unique_ptr<tes3::ModelLibrary> library;
-  scene::Scene s;
-  nlohmann::json missing;
-  auto t_load = std::chrono::steady_clock::now();
-  double load_ms = 0;
-  if (c.model.empty()) {
-    lw = load_world(a.data, ctx);
-    load_ms = ms_since(t_load);
-    library = std::make_unique<tes3::ModelLibrary>(*lw.vfs);
-    tes3::BuildReport build;
-    tes3::BuildOptions bo = a.cell.build;
-    bo.time = c.time;
-    s = tes3::build_cell(*lw.world, *lw.vfs, *library, cell_spec(a.cell, lw), bo, build);
-    report_missing(build, ctx);
-    missing = missing_json(build, lw.encoding);
-  } else {
-    std::string path = model_source(a, ctx, lw.vfs);
-    load_ms = ms_since(t_load);
-    library = std::make_unique<tes3::ModelLibrary>(*lw.vfs);
-    tes3::ModelViewReport mv;
-    s = tes3::build_model_scene(*lw.vfs, *library, path, mv, c.time);
-    missing = nlohmann::json::array();
-    if (!mv.error.empty()) {
-      ctx.err << "lx: " << mv.error << "\n";
-      ctx.status = 1;
-      missing.push_back({{"kind", "model"}, {"path", mv.model}, {"error", mv.error}});
-    }
-    for (const auto& [t, n] : mv.missing_textures) {
-      ctx.warn(fmt::format("{}: texture {} missing ({} use{})", mv.model, t, n, n == 1 ? "" : "s"));
-      missing.push_back({{"kind", "texture"}, {"path", t}, {"uses", n}});
-    }
-  }
-
-  double build_ms = ms_since(t_load) - load_ms;
+  BuiltScene built = build_scene(a.data, a.cell, c.model, c.time, ctx, "lx render");
+  LoadedWorld& lw = built.lw;
+  scene::Scene& s = built.scene;
+  const nlohmann::json& missing = built.missing;
+  double load_ms = built.load_ms, build_ms = built.build_ms;
   if (c.no_fog) s.environment.fog = false;  // the tracer has no switch of its own: the scene is the one truth
   scene::Framing framing;
   scene::Camera cam;

@@ -1,12 +1,15 @@
 // --cell and --radius, shared by lx scene and lx render.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "lx/world_loader.h"
 #include "tes3/cell_builder.h"
+#include "tes3/models.h"
 
 namespace lx::cli {
 
@@ -26,5 +29,20 @@ void report_missing(const tes3::BuildReport& report, Context& ctx);
 nlohmann::json missing_json(const tes3::BuildReport& report, CodePage cp);
 // lx scene's summary of a built cell (counts, bounds, "missing" entries).
 nlohmann::json scene_summary(const scene::Scene& s, const tes3::BuildReport& report, CodePage cp);
+
+// A cell (or, with `model` set, one model as a model viewer shows it) built
+// into a scene: what lx render and lx export share. `command` names the
+// command in errors.
+struct BuiltScene {
+  LoadedWorld lw;
+  std::unique_ptr<tes3::ModelLibrary> library;  // the scene's textures and models point into it
+  scene::Scene scene;
+  nlohmann::json missing = nlohmann::json::array();  // missing_json's entries
+  double load_ms = 0, build_ms = 0;
+  bool model = false;  // a model on its own, not a cell
+};
+// Warnings are printed (report_missing) and set ctx.status = 1.
+BuiltScene build_scene(const DataOptions& data, const CellOptions& cell, const std::string& model, float time,
+                       Context& ctx, const char* command);
 
 }  // namespace lx::cli

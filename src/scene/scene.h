@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -116,6 +117,7 @@ struct Instance {
   // cannot draw coincident surfaces (the ray tracer) composites it at each
   // hit on the base, at the same triangle and barycentrics. -1: none.
   int overlay_of = -1;
+  int object = -1;  // index into Scene::objects: what this instance is part of, -1 none
 };
 
 // Camera-facing sprites at one moment (a NIF particle system): plain data
@@ -147,6 +149,7 @@ struct PointLight {
   LightFlags flags;
   // Debug and glow overrides (renderer options may scale them globally).
   std::optional<float> glow_radius, glow_strength;
+  int object = -1;  // index into Scene::objects, -1 none
 };
 
 struct Environment {
@@ -171,8 +174,18 @@ struct Camera {
   float near_plane = 1.0f, far_plane = 20000.0f;
 };
 
+// One placed thing that instances and lights belong to (a cell reference,
+// a terrain block), for tools that map what they show back to its source:
+// the exporter's node names and extras. The scene gives the tags no
+// meaning; the builder says what they are (tes3/cell_builder.h).
+struct Object {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> tags;
+};
+
 struct Scene {
   std::string name;
+  std::vector<Object> objects;
   std::vector<Mesh> meshes;
   std::vector<Material> materials;
   std::vector<TextureHandle> textures;

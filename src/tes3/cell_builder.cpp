@@ -88,6 +88,15 @@ void exterior_environment(scene::Environment& env) {
   env.water_height = 0.0f;  // exterior cells always have water at sea level
 }
 
+// Instances [first, end) become one scene::Object (a terrain block, water).
+void tag_new_instances(scene::Scene& scene, size_t first, std::string name,
+                       std::vector<std::pair<std::string, std::string>> tags) {
+  if (first == scene.instances.size()) return;
+  scene.objects.push_back({std::move(name), std::move(tags)});
+  for (size_t i = first; i < scene.instances.size(); ++i)
+    scene.instances[i].object = static_cast<int>(scene.objects.size()) - 1;
+}
+
 struct Builder {
   const World& world;
   const vfs::Vfs& vfs;
@@ -128,6 +137,7 @@ struct Builder {
       ++report.skipped;  // an NPC built from body parts, or a record without a mesh
       return;
     }
+    int object = add_object(mr, type, cell_label);
     const ParsedModel* parsed = nullptr;
     if (!model.empty()) {
       std::string path = vfs::Vfs::resolve_mesh(model);
@@ -140,14 +150,45 @@ struct Builder {
         ++m.references;
         if (parsed && !parsed->ok()) m.error = parsed->error;
         auto [mesh, mat] = models.placeholder();
-        scene.instances.push_back({mesh, mat, xf, ref.id, true});
+        scene.instances.push_back({mesh, mat, xf, ref.id, true, -1, object});
       } else {
-        for (auto [mesh, mat] : placed.parts) scene.instances.push_back({mesh, mat, xf, ref.id, false});
+        for (auto [mesh, mat] : placed.parts) scene.instances.push_back({mesh, mat, xf, ref.id, false, -1, object});
         models.add_particles(placed, xf, ref.id);
       }
     }
-    if (light) add_light(*light, xf, parsed);
+    if (light) {
+      add_light(*light, xf, parsed);
+      scene.lights.back().object = object;
+    }
     ++report.references;
+  }
+
+  // The reference as a scene::Object, for the tools that map what they
+  // show back to the plugins (lx export's node names and extras). Tags:
+  // base (the record ID), type (its FourCC), cell, refnum (the index in
+  // the file that created the reference), content_file (that file) and
+  // file (the one whose block this is: the last to edit it).
+  int add_object(const MergedRef& mr, esm::FourCC type, const std::string& cell_label) {
+    const auto& plugins = world.plugins();
+    std::string creator;
+    if (mr.key.from_missing_master()) {
+      size_t file = (mr.key.file & ~RefKey::kMissingMaster) >> 8;
+      size_t master = mr.key.file & 0xFF;
+      const auto& masters = plugins[file].header().masters;
+      creator = master >= 1 && master <= masters.size() ? masters[master - 1].name : "";
+    } else if (mr.key.file < plugins.size()) {
+      creator = plugins[mr.key.file].name();
+    }
+    scene::Object o;
+    o.name = mr.ref.id;
+    o.tags = {{"base", mr.ref.id},
+              {"type", type.str()},
+              {"cell", cell_label},
+              {"refnum", std::to_string(mr.ref.ref_num.index)},
+              {"content_file", creator},
+              {"file", mr.file < plugins.size() ? plugins[mr.file].name() : ""}};
+    scene.objects.push_back(std::move(o));
+    return static_cast<int>(scene.objects.size()) - 1;
   }
 
   void add_light(const esm::Light& l, const glm::mat4& xf, const ParsedModel* model) {
@@ -209,13 +250,20 @@ scene::Scene build_cell(const World& world, const vfs::Vfs& vfs, ModelLibrary& l
     auto [gx, gy] = *spec.grid;
     for (int y = gy - options.radius; y <= gy + options.radius; ++y)
       for (int x = gx - options.radius; x <= gx + options.radius; ++x) {
+        std::string grid = fmt::format("{},{}", x, y);
+        size_t first = scene.instances.size();
         add_terrain(world, x, y, b.models, scene);
+        tag_new_instances(scene, first, "LAND " + grid, {{"type", "LAND"}, {"grid", grid}});
         glm::vec2 mn(x * esm::kLandCellSize, y * esm::kLandCellSize);
+        first = scene.instances.size();
         add_water(scene, mn, mn + glm::vec2(esm::kLandCellSize), 0.0f);
+        tag_new_instances(scene, first, "water " + grid, {{"type", "water"}, {"grid", grid}});
       }
   } else if (scene.environment.water_height) {
     scene::Bounds bb = scene.bounds();
+    size_t first = scene.instances.size();
     if (!bb.empty()) add_water(scene, glm::vec2(bb.min), glm::vec2(bb.max), *scene.environment.water_height);
+    tag_new_instances(scene, first, "water", {{"type", "water"}, {"cell", scene.name}});
   }
 
   for (auto& [path, m] : b.missing) report.missing_models.push_back(m);
