@@ -13,6 +13,7 @@ all: build
 
 deps:
 	@bash scripts/install-deps.sh
+	@bash scripts/install-node-deps.sh
 
 build/release/build.ninja: CMakeLists.txt CMakePresets.json | deps
 	cmake --preset release
