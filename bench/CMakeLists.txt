@@ -4,7 +4,7 @@ file(GLOB_RECURSE bench_srcs CONFIGURE_DEPENDS
 if(bench_srcs)
   # Built by `make bench` only, so that `make test` does not compile it.
   add_executable(lx_bench EXCLUDE_FROM_ALL ${bench_srcs})
-  target_link_libraries(lx_bench PRIVATE lx_raster lx_trace lx_tes3 lx_sample lx_vfs lx_formats lx_core benchmark::benchmark_main lx_squish nlohmann_json::nlohmann_json)
+  target_link_libraries(lx_bench PRIVATE lx_raster lx_trace lx_gltf lx_tes3 lx_sample lx_vfs lx_formats lx_core benchmark::benchmark_main lx_squish nlohmann_json::nlohmann_json)
   target_include_directories(lx_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
   # Benchmarks on real files find realdata beside the checkout, as the tests do.
   target_compile_definitions(lx_bench PRIVATE LX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -140,10 +140,12 @@ struct Writer {
         if (a.uvs[k] >= 0) p.attributes[fmt::format("TEXCOORD_{}", k)] = a.uvs[k];
       p.material = b.material(ma);
       // COLOR_0 multiplies the base colour, as Morrowind's vertex colours do
-      // when they stand for ambient and diffuse; as emissive they are lost.
+      // when they stand for ambient and diffuse, or for emissive in an unlit
+      // material (materials.cpp); as emissive in a lit one they are lost.
       const scene::Material* sm = ma >= 0 && ma < static_cast<int>(b.scene.materials.size()) ? &b.scene.materials[ma] : nullptr;
-      if (a.colors >= 0 && sm && sm->vertex_colors == scene::VertexColorMode::AmbientDiffuse)
-        p.attributes["COLOR_0"] = a.colors;
+      bool colors = sm && (sm->vertex_colors == scene::VertexColorMode::AmbientDiffuse ||
+                           (sm->vertex_colors == scene::VertexColorMode::Emissive && !sm->lighting));
+      if (a.colors >= 0 && colors) p.attributes["COLOR_0"] = a.colors;
       // A texture on a UV set the mesh lacks would make the file invalid.
       if (p.material >= 0) {
         tinygltf::Material& gm = b.model.materials[p.material];

@@ -65,12 +65,14 @@ struct Fixture {
     wood.slot(scene::TextureSlot::Dark).texture = 0;
     wood.alpha_mode = scene::AlphaMode::Test;
     wood.alpha_threshold = 0.5f;
+    wood.emissive = {0.125f, 0.125f, 0.125f};
     scene::Material glass;
     glass.name = "glass";
     glass.alpha = 0.25f;
     glass.alpha_mode = scene::AlphaMode::Blend;
     glass.two_sided = true;
     glass.lighting = false;
+    glass.emissive = {0.25f, 0.5f, 0.75f};
     glass.vertex_colors = scene::VertexColorMode::Ignore;
     glass.slot(scene::TextureSlot::Base).texture = 1;
     s.materials = {wood, glass};
@@ -202,10 +204,15 @@ TEST_F(GltfExport, Materials) {
   EXPECT_EQ(wood.pbrMetallicRoughness.baseColorFactor, (std::vector<double>{0.5, 0.25, 1.0, 1.0}));
   EXPECT_EQ(wood.pbrMetallicRoughness.metallicFactor, 0.0);
   ASSERT_GE(wood.pbrMetallicRoughness.baseColorTexture.index, 0);
+  // The emissive term is multiplied by the texture, as in Morrowind.
+  EXPECT_EQ(wood.emissiveTexture.index, wood.pbrMetallicRoughness.baseColorTexture.index);
+  EXPECT_EQ(wood.emissiveFactor, (std::vector<double>{0.125, 0.125, 0.125}));
   const tinygltf::Material& glass = m.materials[1];
   EXPECT_EQ(glass.alphaMode, "BLEND");
   EXPECT_TRUE(glass.doubleSided);
   EXPECT_EQ(glass.extensions.count("KHR_materials_unlit"), 1u);
+  // Unlit, Morrowind shows texture x emissive: the base colour carries it.
+  EXPECT_EQ(glass.pbrMetallicRoughness.baseColorFactor, (std::vector<double>{0.25, 0.5, 0.75, 0.25}));
   EXPECT_EQ(glass.pbrMetallicRoughness.baseColorTexture.index, -1);  // its texture could not be had
   EXPECT_EQ(r.missing_textures.count("textures\\missing.dds"), 1u);
   bool dark_warned = false;
@@ -277,6 +284,35 @@ TEST_F(GltfExport, GltfKeepsItsFilesInTheFolder) {
   ASSERT_EQ(m.images.size(), 1u);
   EXPECT_EQ(m.images[0].uri, "my_cell_textures/______tx_wood.png");
   EXPECT_EQ(m.buffers.size(), 1u);
+}
+
+// Streaming: each texture is encoded before the next is decoded, so at most
+// one decoded image exists at a time, however many the scene has.
+TEST_F(GltfExport, DecodesOneTextureAtATime) {
+  Fixture f;
+  for (int i = 0; i < 20; ++i) {
+    f.s.textures.push_back({"textures\\t" + std::to_string(i) + ".dds", scene::TextureFormat::Dds, nullptr});
+    scene::Material m;
+    m.slot(scene::TextureSlot::Base).texture = static_cast<int>(f.s.textures.size()) - 1;
+    f.s.materials.push_back(m);
+    f.s.instances.push_back({0, static_cast<int>(f.s.materials.size()) - 1, glm::mat4(1.0f), "t", false, -1, -1});
+  }
+  int decoded = 0, encoded = 0, most_pending = 0;
+  ExportOptions o = options();
+  auto decode = o.decode;
+  o.decode = [&](const scene::TextureHandle& h, bool keep) {
+    scene::TextureData d = decode(h, keep);
+    most_pending = std::max(most_pending, ++decoded - encoded);
+    return d;
+  };
+  o.encode_png = [&](uint32_t w, uint32_t h, const std::vector<uint8_t>& rgba) {
+    ++encoded;
+    return fake_png(w, h, rgba);
+  };
+  ExportReport r = write_gltf(f.s, dir / "many.glb", o);
+  EXPECT_EQ(r.textures, 21u);
+  EXPECT_EQ(encoded, 21);
+  EXPECT_EQ(most_pending, 1);
 }
 
 TEST_F(GltfExport, RefusesOtherExtensions) {

@@ -125,6 +125,11 @@ int Builder::material(int index) {
     g.pbrMetallicRoughness.baseColorTexture.texCoord = m.slot(scene::TextureSlot::Base).uv_set;
   }
   g.emissiveFactor = {clamp01(m.emissive.r), clamp01(m.emissive.g), clamp01(m.emissive.b)};
+  // Morrowind multiplies its emissive term by the base texture (colour =
+  // base x (E + ...)); glTF's emissive is added as it is, so the base
+  // texture is the emissive texture too.
+  if (m.emissive != glm::vec3(0.0f) && g.pbrMetallicRoughness.baseColorTexture.index >= 0)
+    g.emissiveTexture = g.pbrMetallicRoughness.baseColorTexture;
   if (int t = texture(m.slot(scene::TextureSlot::Glow)); t >= 0) {
     // A glow map adds its texels (scene/lighting.h: + glow).
     g.emissiveTexture.index = t;
@@ -143,6 +148,12 @@ int Builder::material(int index) {
   }
   g.doubleSided = m.two_sided;
   if (!m.lighting) {
+    // Lighting off (NiVertexColorProperty's emissive-only mode): the colour
+    // is texture x emissive, where vertex colours, when they are the
+    // emissive term, come in as COLOR_0 (export.cpp). Unlit glTF shows
+    // texture x base colour x COLOR_0.
+    glm::vec3 e = m.vertex_colors == scene::VertexColorMode::Emissive ? glm::vec3(1.0f) : m.emissive;
+    g.pbrMetallicRoughness.baseColorFactor = {clamp01(e.r), clamp01(e.g), clamp01(e.b), clamp01(m.alpha)};
     g.extensions["KHR_materials_unlit"] = tinygltf::Value(tinygltf::Value::Object());
     if (std::find(model.extensionsUsed.begin(), model.extensionsUsed.end(), "KHR_materials_unlit") ==
         model.extensionsUsed.end())
