@@ -7,7 +7,7 @@ OUT  ?= out
 T    ?= all
 S    ?= 300
 
-.PHONY: all deps configure build demo test test-asan test-tsan bench fuzz fuzz-smoke clean
+.PHONY: all deps configure build demo test test-asan test-tsan test-blender bench fuzz fuzz-smoke clean
 
 all: build
 
@@ -28,6 +28,11 @@ demo: build
 
 test: build
 	ctest --preset release -j $(JOBS)
+
+# Blender as a real glTF client: imports the sample hall's lx export
+# headless and checks it (tests/blender/check_import.py).
+test-blender: build
+	bash scripts/test-blender.sh
 
 test-asan: deps
 	cmake --preset asan
