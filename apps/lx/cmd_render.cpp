@@ -156,6 +156,7 @@ void run_render(RenderArgs& a, Context& ctx) {
   if (c.out.empty() && !c.window) throw Error("lx render: --out FILE.png is required (or --window)");
   if (c.window && c.renderer != "raster") throw Error("lx render: --window shows the rasterizer only");
   if (!c.exr.empty() && c.renderer == "raster") throw Error("lx render: --exr needs --renderer trace or compare");
+  if (c.no_clamp && c.renderer != "trace") throw Error("lx render: --no-clamp needs --renderer trace");
 
   BuiltScene built = build_scene(a.data, a.cell, c.model, c.time, ctx, "lx render");
   LoadedWorld& lw = built.lw;
@@ -163,6 +164,10 @@ void run_render(RenderArgs& a, Context& ctx) {
   const nlohmann::json& missing = built.missing;
   double load_ms = built.load_ms, build_ms = built.build_ms;
   if (c.no_fog) s.environment.fog = false;  // the tracer has no switch of its own: the scene is the one truth
+  if (c.no_ambient) {
+    s.environment.ambient = glm::vec3(0.0f);
+    s.environment.sun_color = glm::vec3(0.0f);
+  }
   scene::Framing framing;
   scene::Camera cam;
   if (!c.model.empty() && c.camera.empty() && c.look_at.empty()) {

@@ -29,11 +29,14 @@ void add_render_options(CLI::App* cmd, RenderChoices& c) {
                   "Seconds since the cell (or --model) loaded: the moment NIF particle systems are shown at "
                   "(0: their saved state)")
       ->check(CLI::Range(0.0f, 1e6f));
-  cmd->add_option("--attenuation", c.attenuation, "vanilla (Morrowind), openmw or physical");
+  cmd->add_option("--attenuation", c.attenuation, "vanilla (Morrowind), openmw, physical, or inverse-square (no cut-off, as Cycles)");
   cmd->add_option("--light-mode", c.light_mode, "all, per-object (OpenMW's choice) or nearest-camera (the original engine's)");
   cmd->add_option("--max-lights", c.max_lights, "Lights per object in per-object and nearest-camera modes")
       ->check(CLI::Range(size_t(1), size_t(1024)));
   cmd->add_flag("--no-fog", c.no_fog, "Ignore the cell's fog");
+  cmd->add_flag("--no-ambient", c.no_ambient, "Ignore the cell's ambient light and sun (light from its lights only)");
+  cmd->add_flag("--no-clamp", c.no_clamp,
+                "Ray tracer: keep the lighting linear past 1 instead of clamping it as Morrowind does (with --exr)");
   auto* r = "Rasterizer";
   cmd->add_option("--msaa", c.msaa, "Samples per pixel (clamped to the driver's limit)")->check(CLI::Range(1, 64))->group(r);
   cmd->add_flag("--debug-lights", c.debug_lights, "Draw every light as a ball in its colour")->group(r);
@@ -113,7 +116,7 @@ raster::RasterOptions raster_options(const RenderChoices& c) {
   o.width = c.width;
   o.height = c.height;
   o.msaa = c.msaa;
-  o.attenuation = choice<scene::Attenuation>(c.attenuation, "--attenuation", "vanilla, openmw, physical",
+  o.attenuation = choice<scene::Attenuation>(c.attenuation, "--attenuation", "vanilla, openmw, physical, inverse-square",
                                              raster::parse_attenuation);
   o.light_mode = choice<scene::LightMode>(c.light_mode, "--light-mode", "all, per-object, nearest-camera",
                                           raster::parse_light_mode);
@@ -144,6 +147,7 @@ trace::TraceOptions trace_options(const RenderChoices& c) {
   o.bounces = c.bounces;
   o.seed = c.seed;
   o.light_size = c.light_size;
+  o.clamp_lighting = !c.no_clamp;
   o.progressive_every = c.progressive;
   o.threads = c.threads;
   return o;

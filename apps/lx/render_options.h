@@ -32,6 +32,8 @@ struct RenderChoices {
   std::string light_mode = "all";
   size_t max_lights = 8;
   bool no_fog = false;
+  bool no_ambient = false;  // the cell's ambient and sun set to 0 (both renderers)
+  bool no_clamp = false;    // tracer: the lighting sum is not clamped to 1
   // Rasterizer.
   int msaa = 1;
   bool debug_lights = false;

@@ -1,5 +1,6 @@
 // The rasterizer against scene/lighting.h, the C++ light model the ray
 // tracer uses: same colours within 2/255 on a flat, top-down-viewed floor.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include "raster/raster_test_util.h"
@@ -91,8 +92,12 @@ TEST_P(LightModel, FlatFloorMatchesTheCpuModelWithinTwoLevels) {
 
 INSTANTIATE_TEST_SUITE_P(Attenuations, LightModel,
                          ::testing::Values(scene::Attenuation::Vanilla, scene::Attenuation::OpenMW,
-                                           scene::Attenuation::Physical),
-                         [](const auto& info) { return std::string(scene::attenuation_name(info.param)); });
+                                           scene::Attenuation::Physical, scene::Attenuation::InverseSquare),
+                         [](const auto& info) {
+                           std::string name(scene::attenuation_name(info.param));
+                           std::replace(name.begin(), name.end(), '-', '_');  // gtest names: letters, digits, _
+                           return name;
+                         });
 
 TEST(LightModel, NegativeLightDarkens) {
   Fixture f;

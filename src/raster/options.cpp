@@ -5,7 +5,8 @@
 namespace lx::raster {
 
 std::optional<scene::Attenuation> parse_attenuation(std::string_view name) {
-  for (auto a : {scene::Attenuation::Vanilla, scene::Attenuation::OpenMW, scene::Attenuation::Physical})
+  for (auto a : {scene::Attenuation::Vanilla, scene::Attenuation::OpenMW, scene::Attenuation::Physical,
+                 scene::Attenuation::InverseSquare})
     if (iequals(name, scene::attenuation_name(a))) return a;
   return std::nullopt;
 }

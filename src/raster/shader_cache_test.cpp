@@ -77,7 +77,7 @@ TEST(ShaderCache, EveryFeatureCompiles) {
     k.alpha_func = static_cast<scene::CompareFunc>(f);
     keys.push_back(k);
   }
-  for (auto att : {scene::Attenuation::Vanilla, scene::Attenuation::OpenMW, scene::Attenuation::Physical})
+  for (auto att : {scene::Attenuation::Vanilla, scene::Attenuation::OpenMW, scene::Attenuation::Physical, scene::Attenuation::InverseSquare})
     for (auto loop : {LightLoop::All, LightLoop::List}) {
       FeatureKey k;
       k.attenuation = att;
@@ -108,6 +108,7 @@ TEST(Options, NamesParseBack) {
   EXPECT_EQ(parse_attenuation("OpenMW"), scene::Attenuation::OpenMW);
   EXPECT_EQ(parse_attenuation("vanilla"), scene::Attenuation::Vanilla);
   EXPECT_EQ(parse_attenuation("physical"), scene::Attenuation::Physical);
+  EXPECT_EQ(parse_attenuation("inverse-square"), scene::Attenuation::InverseSquare);
   EXPECT_FALSE(parse_attenuation("linear"));
   EXPECT_EQ(parse_light_mode("per-object"), scene::LightMode::PerObject);
   EXPECT_EQ(parse_light_mode("nearest-camera"), scene::LightMode::NearestCamera);

@@ -147,6 +147,12 @@ void attenuation(ShaderComposer& c, scene::Attenuation mode) {
   return a * a * w * w;
 )";
       break;
+    case scene::Attenuation::InverseSquare:
+      // The one curve that is not 0 at its cut: the C++'s d >= cut test.
+      body = R"(  float a = r3 * inv_d;
+  return d * inv_cut < 1.0 ? a * a : 0.0;
+)";
+      break;
   }
   c.fs_decl("float attenuation(float r3, float inv_cut, float d, float inv_d) {\n" + body + "}\n");
   c.fs_decl(R"(vec3 light_term(Light L, vec3 p, vec3 n) {

@@ -15,7 +15,8 @@ struct Maps {
   // One unlit white quad filling the view, its base map grey 200.
   Maps() {
     test::add_instance(scene, test::add_mesh(scene, test::quad(40.0f)), test::add_material(scene, test::unlit(glm::vec3(1.0f))));
-    bind(scene::TextureSlot::Base, "base", {200, 200, 200, 255});
+    // Names of their own: the shared test context caches textures by name.
+    bind(scene::TextureSlot::Base, "maps_base", {200, 200, 200, 255});
   }
   void bind(scene::TextureSlot slot, const std::string& name, glm::u8vec4 c) {
     int t = test::add_texture(scene, "textures\\" + name + ".dds");
@@ -34,21 +35,21 @@ TEST(TextureMaps, EachMapCombinesAsMorrowindDoes) {
   EXPECT_LE(test::max_diff(base, {200, 200, 200}), 1) << test::str(base);
 
   Maps dark;
-  dark.bind(scene::TextureSlot::Dark, "dark", {128, 64, 255, 255});
+  dark.bind(scene::TextureSlot::Dark, "maps_dark", {128, 64, 255, 255});
   EXPECT_LE(test::max_diff(dark.centre(), {100, 50, 200}), 2) << test::str(dark.centre());
 
   Maps detail;
-  detail.bind(scene::TextureSlot::Detail, "detail", {64, 128, 96, 255});
+  detail.bind(scene::TextureSlot::Detail, "maps_detail", {64, 128, 96, 255});
   // 200 · 2 · v/255, clamped: 100, 201, 151.
   EXPECT_LE(test::max_diff(detail.centre(), {100, 201, 151}), 2) << test::str(detail.centre());
 
   Maps decal;
-  decal.bind(scene::TextureSlot::Decal0, "decal", {255, 0, 0, 128});
+  decal.bind(scene::TextureSlot::Decal0, "maps_decal", {255, 0, 0, 128});
   // Half of the decal's red over the grey.
   EXPECT_LE(test::max_diff(decal.centre(), {228, 100, 100}), 2) << test::str(decal.centre());
 
   Maps glow;
-  glow.bind(scene::TextureSlot::Glow, "glow", {40, 0, 20, 255});
+  glow.bind(scene::TextureSlot::Glow, "maps_glow", {40, 0, 20, 255});
   EXPECT_LE(test::max_diff(glow.centre(), {240, 200, 220}), 2) << test::str(glow.centre());
 }
 

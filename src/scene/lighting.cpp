@@ -9,6 +9,7 @@ std::string_view attenuation_name(Attenuation mode) {
     case Attenuation::Vanilla: return "vanilla";
     case Attenuation::OpenMW: return "openmw";
     case Attenuation::Physical: return "physical";
+    case Attenuation::InverseSquare: return "inverse-square";
   }
   return "vanilla";
 }

@@ -38,6 +38,12 @@ enum class Attenuation {
   // Inverse square, matched to vanilla at d = R/3 (att = (R/(3d))^2), with
   // the windowing (1 - (d/R')^4)^2 to reach 0 at R' = 1.75R.
   Physical,
+  // Inverse square with no window, (R/(3d))^2 as Physical before its fade:
+  // what a physically based renderer's point light does (Blender's Cycles,
+  // glTF viewers that ignore `range`; bench/cycles). It is cut at 64R, where
+  // it is (1/192)^2 = 2.7e-5, a hundredth of an 8-bit step, so that lights
+  // can still be culled.
+  InverseSquare,
 };
 
 constexpr float kMinLightRadius = 16.0f;
@@ -49,7 +55,11 @@ inline float effective_radius(float radius) { return std::max(radius, kMinLightR
 // Beyond this distance a light contributes nothing: the cull radius.
 inline float influence_radius(Attenuation mode, float radius) {
   float r = effective_radius(radius);
-  return mode == Attenuation::Vanilla ? 3.0f * r : 1.75f * r;
+  switch (mode) {
+    case Attenuation::Vanilla: return 3.0f * r;
+    case Attenuation::InverseSquare: return 64.0f * r;
+    default: return 1.75f * r;
+  }
 }
 
 inline float attenuation(Attenuation mode, float radius, float distance) {
@@ -73,6 +83,10 @@ inline float attenuation(Attenuation mode, float radius, float distance) {
       float w = std::clamp(1.0f - q * q * q * q, 0.0f, 1.0f);
       float a = r / (3.0f * d);
       return a * a * w * w;
+    }
+    case Attenuation::InverseSquare: {
+      float a = r / (3.0f * d);
+      return a * a;
     }
   }
   return 0.0f;

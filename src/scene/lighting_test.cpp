@@ -34,6 +34,17 @@ TEST(Attenuation, PhysicalMatchesVanillaAtAThirdOfR) {
   EXPECT_EQ(attenuation(Attenuation::Physical, 300, 525), 0.0f);
 }
 
+TEST(Attenuation, InverseSquareHasNoWindow) {
+  // (R/3d)^2 all the way: at R, 1/9; far past 1.75R still (R/3d)^2; cut at 64R.
+  EXPECT_NEAR(attenuation(Attenuation::InverseSquare, 300, 100), 1.0f, 1e-6f);
+  EXPECT_NEAR(attenuation(Attenuation::InverseSquare, 300, 300), 1.0f / 9.0f, 1e-6f);
+  EXPECT_NEAR(attenuation(Attenuation::InverseSquare, 300, 3000), 0.01f / 9.0f, 1e-8f);
+  EXPECT_FLOAT_EQ(influence_radius(Attenuation::InverseSquare, 300), 64.0f * 300.0f);
+  EXPECT_EQ(attenuation(Attenuation::InverseSquare, 300, 64.0f * 300.0f), 0.0f);
+  // Physical is the same curve before its window.
+  EXPECT_NEAR(attenuation(Attenuation::Physical, 300, 30) / attenuation(Attenuation::InverseSquare, 300, 30), 1.0f, 1e-4f);
+}
+
 TEST(Lighting, NegativeLightSubtractsAndResultClamps) {
   Scene s;
   s.environment.ambient = glm::vec3(0.5f);

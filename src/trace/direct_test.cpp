@@ -21,7 +21,7 @@ TEST(SampleTerm, IsTheSharedLightTerm) {
     glm::vec3 y = glm::vec3(f(6) - 0.5f, f(7) - 0.5f, f(4)) * (3.0f * l.radius);
     glm::vec3 to = y - p;
     float d = std::sqrt(glm::dot(to, to));
-    for (scene::Attenuation a : {scene::Attenuation::Vanilla, scene::Attenuation::OpenMW, scene::Attenuation::Physical}) {
+    for (scene::Attenuation a : {scene::Attenuation::Vanilla, scene::Attenuation::OpenMW, scene::Attenuation::Physical, scene::Attenuation::InverseSquare}) {
       glm::vec3 want = scene::light_term(l, a, c, y, p, n);
       glm::vec3 got = sample_term(l, a, c, d, to * (1.0f / d), n);
       for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], want[k], 1e-5f * std::max(1.0f, std::abs(want[k]))) << i;

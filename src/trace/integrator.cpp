@@ -64,7 +64,10 @@ glm::vec3 bounce_light(const RenderContext& ctx, const SurfacePoint& x0, const s
 
 // The colour of a surface from its lit value, fog applied.
 glm::vec3 lit_colour(const RenderContext& ctx, const SurfacePoint& sp, const SurfaceLook& look, const glm::vec3& lit) {
-  glm::vec3 colour = glm::vec3(look.color) * glm::clamp(lit, 0.0f, 1.0f) + look.glow;
+  // Morrowind clamps the lighting sum; --no-clamp keeps it linear, as a
+  // physically based renderer does (bench/cycles compares with one).
+  glm::vec3 l = ctx.opt.clamp_lighting ? glm::clamp(lit, 0.0f, 1.0f) : glm::max(lit, glm::vec3(0.0f));
+  glm::vec3 colour = glm::vec3(look.color) * l + look.glow;
   const scene::Environment& env = ctx.scene.source.environment;
   if (!env.fog || env.fog_end <= env.fog_start) return colour;  // fog_factor 1: no distance needed
   float f = scene::fog_factor(env, glm::distance(sp.position, ctx.camera_position));

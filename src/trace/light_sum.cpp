@@ -85,6 +85,9 @@ void LightTable::sum_lanes(const Lanes& q, std::span<const int> list, int width)
       return run(sse::sum_lanes_all<scene::Attenuation::OpenMW>, avx::sum_lanes_all<scene::Attenuation::OpenMW>);
     case scene::Attenuation::Physical:
       return run(sse::sum_lanes_all<scene::Attenuation::Physical>, avx::sum_lanes_all<scene::Attenuation::Physical>);
+    case scene::Attenuation::InverseSquare:
+      return run(sse::sum_lanes_all<scene::Attenuation::InverseSquare>,
+                 avx::sum_lanes_all<scene::Attenuation::InverseSquare>);
   }
 }
 

@@ -15,6 +15,9 @@ inline V attenuate(V r, V cut, V d) {
     w = vmin(vmax(w, zero), one);
     V a = vdiv(r, vmul(three, d));
     return vmul(vmul(vmul(a, a), w), w);
+  } else if constexpr (M == scene::Attenuation::InverseSquare) {
+    V a = vdiv(r, vmul(three, d));  // cut by the caller's d < cut mask
+    return vmul(a, a);
   } else {
     // x / 0.25 is exactly x * 4 (a power of two), at a fraction of a division's latency.
     V x = vmul(vsub(vdiv(d, cut), vset(0.75f)), vset(4.0f));

@@ -43,7 +43,7 @@ TEST(LightTable, SumIsTheScalarSumBitForBit) {
     std::vector<int> list;
     for (size_t i = 0; i < lights.size(); ++i)
       if (f(200 + static_cast<int>(i)) < 0.8f) list.push_back(static_cast<int>(i));
-    for (scene::Attenuation a : {scene::Attenuation::Vanilla, scene::Attenuation::OpenMW, scene::Attenuation::Physical}) {
+    for (scene::Attenuation a : {scene::Attenuation::Vanilla, scene::Attenuation::OpenMW, scene::Attenuation::Physical, scene::Attenuation::InverseSquare}) {
       glm::vec3 want = base;
       for (int i : list) {
         glm::vec3 t = scene::light_term(lights[i], a, c, lights[i].position, p, n);
@@ -97,7 +97,7 @@ TEST(LightTable, LaneSumsAreTheScalarSumBitForBit) {
       q.lit[j] = &lit[j];
     }
     for (int width : {4, 8})
-    for (scene::Attenuation a : {scene::Attenuation::Vanilla, scene::Attenuation::OpenMW, scene::Attenuation::Physical}) {
+    for (scene::Attenuation a : {scene::Attenuation::Vanilla, scene::Attenuation::OpenMW, scene::Attenuation::Physical, scene::Attenuation::InverseSquare}) {
       for (int j = 0; j < kLanes; ++j) lit[j] = base[j];
       LightTable(lights, a).sum_lanes(q, list, width);  // the first `width` lanes
       for (int j = 0; j < width; ++j) {

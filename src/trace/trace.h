@@ -87,6 +87,9 @@ struct TraceOptions {
   SampleSequence sequence = SampleSequence::Sobol;
   std::optional<float> light_size;  // emitter radius for every light, overriding PointLight::emitter_radius
   scene::Attenuation attenuation = scene::Attenuation::Vanilla;
+  // The first hit's lighting clamped to [0, 1] as Morrowind does (false:
+  // only negative light is cut at 0, and FloatImage keeps values past 1).
+  bool clamp_lighting = true;
   // Which lights light an object: All (every light whose influence reaches
   // the point), or the rasterizer's per-object / nearest-camera choice of at
   // most max_lights (scene::select_lights with the instance's world bounds).

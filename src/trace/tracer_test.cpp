@@ -76,6 +76,38 @@ TEST(Tracer, ShadowsNoneIsTheSharedLightModel) {
   }
 }
 
+// Without the clamp the float image is base x lit past 1: a light of
+// colour 1 close above a floor of diffuse 0.25 lights it 4x past what the
+// clamped image can show, and the clamped image is the clamp of it.
+TEST(Tracer, NoClampKeepsTheLightingLinear) {
+  scene::Scene s;
+  int floor = add_mesh(s, quad({-2000, -2000, 0}, {4000, 0, 0}, {0, 4000, 0}, "floor"));
+  scene::Material m;
+  m.diffuse = glm::vec3(0.25f);
+  m.ambient = glm::vec3(0.0f);
+  place(s, floor, add_material(s, m));
+  s.environment.ambient = glm::vec3(0.0f);
+  s.environment.sun_color = glm::vec3(0.0f);
+  s.lights.push_back(light({0, 0, 100}, glm::vec3(1.0f), 1200, 4));  // R/3d = 4 under the light
+  s.camera.position = {0, -1500, 800};
+  s.camera.target = {0, 0, 0};
+  Tracer t(s, {});
+  TraceOptions o = small();
+  o.shadows = Shadows::None;
+  o.attenuation = scene::Attenuation::InverseSquare;
+  TraceResult clamped = t.render(s.camera, o);
+  o.clamp_lighting = false;
+  TraceResult linear = t.render(s.camera, o);
+  float brightest = 0.0f;
+  for (size_t i = 0; i < linear.color.rgba.size(); ++i) {
+    float l = linear.color.rgba[i], c = clamped.color.rgba[i];
+    if (i % 4 == 3) continue;  // alpha
+    brightest = std::max(brightest, l);
+    EXPECT_NEAR(c, std::min(l, 1.0f), 1e-5f) << i;
+  }
+  EXPECT_GT(brightest, 2.0f);  // D x (R/3d)^2 reaches 0.25 x 16 right under the light
+}
+
 TEST(Tracer, UnoccludedSoftAndHardShadowsEqualTheUnshadowedImage) {
   // Small lights, nothing in the way: every visibility estimator gives the
   // centre term back (area mode to within its small-light approximation).
