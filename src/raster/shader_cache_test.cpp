@@ -77,7 +77,8 @@ TEST(ShaderCache, EveryFeatureCompiles) {
     k.alpha_func = static_cast<scene::CompareFunc>(f);
     keys.push_back(k);
   }
-  for (auto att : {scene::Attenuation::Vanilla, scene::Attenuation::OpenMW, scene::Attenuation::Physical, scene::Attenuation::InverseSquare})
+  for (auto att : {scene::Attenuation::Vanilla, scene::Attenuation::OpenMW, scene::Attenuation::Physical,
+                   scene::Attenuation::InverseSquare})
     for (auto loop : {LightLoop::All, LightLoop::List}) {
       FeatureKey k;
       k.attenuation = att;
