@@ -34,6 +34,10 @@ test: build
 test-blender: build
 	bash scripts/test-blender.sh
 
+# ASan and TSan builds at -O1 -g1 (CMakePresets.json): line tables are all a
+# sanitizer report needs, and against -O2 -g they compile the heaviest files
+# two to three times faster (cmd_render.cpp 69 s -> 34 s, cell_builder.cpp
+# 38 s -> 13 s on this 2-core machine), which keeps CI within its time.
 test-asan: deps
 	cmake --preset asan
 	cmake --build --preset asan -j $(JOBS)
