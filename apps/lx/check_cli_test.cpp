@@ -16,11 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Sample {
-  test::TempDir dir;
-  sample::Manifest manifest = sample::write_sample(dir / "data");
-  std::string cfg = (dir / "data" / std::string(sample::kConfigName)).string();
-};
+using test::Sample;
 
 TEST(CheckCli, TheSampleDataResolvesEverything) {
   Sample s;

@@ -7,7 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/test_support.h"
 #include "lx/cli.h"
+#include "sample/sample.h"
 
 namespace lx::test {
 
@@ -23,5 +25,12 @@ inline CliResult run_lx(const std::vector<std::string>& args) {
   int code = lx::cli::run(args, out, err);
   return {code, out.str(), err.str()};
 }
+
+// The sample data set written into a temporary folder, and its openmw.cfg.
+struct Sample {
+  TempDir dir;
+  sample::Manifest manifest = sample::write_sample(dir / "data");
+  std::string cfg = (dir / "data" / std::string(sample::kConfigName)).string();
+};
 
 }  // namespace lx::test

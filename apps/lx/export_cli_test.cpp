@@ -20,11 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Sample {
-  test::TempDir dir;
-  sample::Manifest manifest = sample::write_sample(dir / "data");
-  std::string cfg = (dir / "data" / std::string(sample::kConfigName)).string();
-};
+using test::Sample;
 
 struct Validation {
   int errors = -1, warnings = -1;
