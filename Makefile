@@ -7,7 +7,7 @@ OUT  ?= out
 T    ?= all
 S    ?= 300
 
-.PHONY: all deps configure build demo test test-asan test-tsan test-blender bench fuzz fuzz-smoke clean
+.PHONY: all deps configure build demo test test-asan test-tsan test-blender bench bench-cycles fuzz fuzz-smoke clean
 
 all: build
 
@@ -55,6 +55,11 @@ test-tsan: deps
 bench: build
 	cmake --build --preset release -j $(JOBS) --target lx_bench
 	build/release/bench/lx_bench --benchmark_counters_tabular=true $(BENCH_ARGS)
+
+# The ray tracer against Blender's Cycles on the same cells: same picture,
+# time to equal error (bench/cycles/README.md; ~6 min on 2 cores).
+bench-cycles: build
+	bash bench/cycles/run.sh
 
 # libFuzzer targets (clang; docs/RELIABILITY.md). fuzz-smoke: every target for
 # 30 s; fuzz: one target (T=nif) or all of them for S seconds each.

@@ -48,6 +48,8 @@ with warnings.catch_warnings():
         numpy.bool = numpy.bool_
 
 import bpy
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from lx_blender import black_world  # noqa: E402
 
 if os.environ.get("LX_BLENDER_T0"):
     print(f"check_import: Blender started in {time.time() - float(os.environ['LX_BLENDER_T0']):.2f} s", flush=True)
@@ -448,14 +450,7 @@ scene.render.film_transparent = False
 scene.render.image_settings.file_format = "PNG"
 scene.render.image_settings.color_mode = "RGB"
 # Only the imported lights light the room: a black world.
-if scene.world is None:
-    scene.world = bpy.data.worlds.new("World")
-scene.world.color = (0.0, 0.0, 0.0)
-if scene.world.use_nodes:
-    for nd in scene.world.node_tree.nodes:
-        if nd.type == "BACKGROUND":
-            nd.inputs["Color"].default_value = (0.0, 0.0, 0.0, 1.0)
-            nd.inputs["Strength"].default_value = 0.0
+black_world(bpy, scene)
 # The importer turns candela into physical watts (1 W = 683 lm) and a
 # diffuse surface returns E / pi: the exposure 683 pi (11.07 stops) makes a
 # white surface lit with 1 lux read 1.0, the scale of the exporter's
