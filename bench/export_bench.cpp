@@ -65,11 +65,7 @@ void BM_ExportCell(benchmark::State& state) {
   fs::path out = data().dir / "bench.glb";
   gltf::ExportOptions o;
   o.decode = tes3::texture_decoder();
-  o.encode_png = [](uint32_t w, uint32_t h, const std::vector<uint8_t>& rgba) {
-    image::Image img(w, h);
-    img.pixels = rgba;
-    return image::encode_png(img);
-  };
+  o.encode_png = [](uint32_t w, uint32_t h, const std::vector<uint8_t>& rgba) { return image::encode_png(w, h, rgba); };
   gltf::ExportReport r;
   for (auto _ : state) {
     scene::Scene s = build(int(state.range(0)));

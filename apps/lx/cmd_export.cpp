@@ -30,12 +30,6 @@ struct ExportArgs {
   bool json = false;
 };
 
-std::vector<uint8_t> png_bytes(uint32_t w, uint32_t h, const std::vector<uint8_t>& rgba) {
-  image::Image img(w, h);
-  img.pixels = rgba;
-  return image::encode_png(img);
-}
-
 void run_export(ExportArgs& a, Context& ctx) {
   if (a.out.empty()) throw Error("lx export: --out FILE.glb or FILE.gltf is required");
   if (!a.nif.empty()) {
@@ -62,7 +56,7 @@ void run_export(ExportArgs& a, Context& ctx) {
 
   gltf::ExportOptions o;
   o.decode = tes3::texture_decoder();
-  o.encode_png = png_bytes;
+  o.encode_png = [](uint32_t w, uint32_t h, const std::vector<uint8_t>& rgba) { return image::encode_png(w, h, rgba); };
   CodePage cp = built.lw.encoding;
   o.to_utf8 = [cp](std::string_view bytes) { return to_utf8(bytes, cp); };
   o.aspect = float(a.width) / float(a.height);

@@ -43,11 +43,9 @@ struct RenderArgs {
 };
 
 void write_png(const std::string& path, uint32_t w, uint32_t h, const std::vector<uint8_t>& rgba) {
-  image::Image img(w, h);
-  img.pixels = rgba;
   std::filesystem::path p(path);
   if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
-  write_file(p, image::encode_png(img));
+  write_file(p, image::encode_png(w, h, rgba));
 }
 
 nlohmann::json raster_stats_json(const raster::RenderStats& s, const raster::Context& c) {

@@ -84,7 +84,7 @@ with warnings.catch_warnings():
 
 import bpy  # noqa: E402
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "blender"))
-from lx_blender import black_world  # noqa: E402
+from lx_blender import black_world, clear_scene  # noqa: E402
 import bmesh  # noqa: E402
 import mathutils  # noqa: E402
 
@@ -127,11 +127,7 @@ emit("started", startup_s=(T_SCRIPT - float(t0)) if t0 else None, blender=bpy.ap
 os.makedirs(args.out, exist_ok=True)
 
 # ------------------------------------------------------------------ import
-for obj in list(bpy.data.objects):  # --factory-startup's cube, light, camera
-    bpy.data.objects.remove(obj, do_unlink=True)
-for coll in (bpy.data.meshes, bpy.data.lights, bpy.data.cameras, bpy.data.materials, bpy.data.images):
-    for block in list(coll):
-        coll.remove(block)
+clear_scene(bpy)  # --factory-startup's cube, light, camera
 
 t = time.monotonic()
 try:

@@ -28,6 +28,7 @@ struct Builder {
   std::map<int, int> materials;  // scene material -> glTF material
   std::map<int, int> textures;   // scene texture -> glTF texture, -1 when it could not be had
   std::map<std::tuple<bool, bool, bool, bool>, int> samplers;
+  std::map<std::pair<int, int>, int> gltf_textures;  // (image, sampler) -> glTF texture
   std::map<std::string, size_t> image_names;  // file names used so far
   std::map<std::string, size_t> dropped_maps;  // "dark map" -> materials that had one
   size_t approximated_tests = 0;               // alpha tests MASK cannot say

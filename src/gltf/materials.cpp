@@ -99,13 +99,14 @@ int Builder::texture(const scene::TextureBinding& b) {
     model.samplers.push_back(s);
   }
   // One glTF texture per (image, sampler) pair.
-  for (size_t i = 0; i < model.textures.size(); ++i)
-    if (model.textures[i].source == image && model.textures[i].sampler == sit->second) return static_cast<int>(i);
-  tinygltf::Texture t;
-  t.source = image;
-  t.sampler = sit->second;
-  model.textures.push_back(t);
-  return static_cast<int>(model.textures.size()) - 1;
+  auto [tit, added] = gltf_textures.try_emplace({image, sit->second}, static_cast<int>(model.textures.size()));
+  if (added) {
+    tinygltf::Texture t;
+    t.source = image;
+    t.sampler = sit->second;
+    model.textures.push_back(t);
+  }
+  return tit->second;
 }
 
 int Builder::material(int index) {

@@ -49,7 +49,7 @@ with warnings.catch_warnings():
 
 import bpy
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from lx_blender import black_world  # noqa: E402
+from lx_blender import black_world, clear_scene  # noqa: E402
 
 if os.environ.get("LX_BLENDER_T0"):
     print(f"check_import: Blender started in {time.time() - float(os.environ['LX_BLENDER_T0']):.2f} s", flush=True)
@@ -198,13 +198,8 @@ check(len(gltf.get("images", [])) == export.get("textures"),
 check(len(camera_nodes) == 1, f"{len(camera_nodes)} camera nodes in the file, expected 1")
 
 # ------------------------------------------------------------------ import
-# --factory-startup gives a cube, a light and a camera: remove them and their
-# data so that everything counted below comes from the file.
-for obj in list(bpy.data.objects):
-    bpy.data.objects.remove(obj, do_unlink=True)
-for coll in (bpy.data.meshes, bpy.data.lights, bpy.data.cameras, bpy.data.materials, bpy.data.images):
-    for block in list(coll):
-        coll.remove(block)
+# Everything counted below comes from the file.
+clear_scene(bpy)
 
 t0 = time.monotonic()
 try:

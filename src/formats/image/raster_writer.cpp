@@ -25,6 +25,12 @@ void append(void* ctx, void* data, int size) {
 
 }  // namespace
 
+std::vector<uint8_t> encode_png(uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba) {
+  Image img(width, height);
+  img.pixels = rgba;
+  return encode_png(img);
+}
+
 std::vector<uint8_t> encode_png(const Image& img) {
   check_image(img, "PNG");
   png_image pi{};
