@@ -172,9 +172,8 @@ struct Builder {
     const auto& plugins = world.plugins();
     std::string creator;
     if (mr.key.from_missing_master()) {
-      size_t file = (mr.key.file & ~RefKey::kMissingMaster) >> 8;
-      size_t master = mr.key.file & 0xFF;
-      const auto& masters = plugins[file].header().masters;
+      size_t master = mr.key.master();
+      const auto& masters = plugins[mr.key.naming_file()].header().masters;
       creator = master >= 1 && master <= masters.size() ? masters[master - 1].name : "";
     } else if (mr.key.file < plugins.size()) {
       creator = plugins[mr.key.file].name();

@@ -50,6 +50,9 @@ struct RefKey {
     return kMissingMaster | static_cast<uint32_t>(file << 8) | master;
   }
   bool from_missing_master() const { return file & kMissingMaster; }
+  // For such a key: the file that names the master, and the MAST number (from 1).
+  size_t naming_file() const { return (file & ~kMissingMaster) >> 8; }
+  uint8_t master() const { return static_cast<uint8_t>(file & 0xFF); }
 };
 
 struct MergedRef {

@@ -256,6 +256,8 @@ TEST(World, MissingMasterReferencesKeepTheirOwnKeys) {
   EXPECT_FLOAT_EQ(room->refs.at({0, 7}).ref.pos.pos[0], 2);
   const MergedRef& vanilla = room->refs.at({RefKey::missing_master(0, 1), 7});
   EXPECT_TRUE(vanilla.key.from_missing_master());
+  EXPECT_EQ(vanilla.key.naming_file(), 0u);
+  EXPECT_EQ(vanilla.key.master(), 1);
   EXPECT_FLOAT_EQ(vanilla.ref.pos.pos[0], 1);
 }
 
