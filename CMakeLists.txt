@@ -61,6 +61,7 @@ include(cmake/lx.cmake)
 
 add_subdirectory(src/core)
 add_subdirectory(src/formats)
+add_subdirectory(src/map)
 add_subdirectory(src/vfs)
 add_subdirectory(src/scene)
 add_subdirectory(src/sample)

@@ -11,7 +11,7 @@ packages=(
   libfmt-dev libcli11-dev nlohmann-json3-dev
   libstb-dev libsquish-dev libpng-dev zlib1g-dev libglm-dev
   libepoxy-dev libglfw3-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
-  libembree-dev libtbb-dev libopenexr-dev libassimp-dev libtinygltf-dev
+  libembree-dev libtbb-dev libopenexr-dev libassimp-dev libtinygltf-dev libxxhash-dev
 )
 [ $# -gt 0 ] && packages=("$@")
 
