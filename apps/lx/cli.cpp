@@ -33,6 +33,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   add_scene(app, ctx);
   add_render(app, ctx);
   add_export(app, ctx);
+  add_map(app, ctx);
   add_check(app, ctx);
 
   try {

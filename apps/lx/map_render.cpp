@@ -1,0 +1,80 @@
+#include "lx/map_render.h"
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "raster/renderer.h"
+#include "scene/particles.h"
+#include "tes3/textures.h"
+#include "trace/trace.h"
+
+namespace lx::cli {
+
+void apply_map_lighting(scene::Scene& s) {
+  scene::Environment& e = s.environment;
+  e.interior = false;
+  e.fog = false;
+  e.ambient = glm::vec3(0.3f);
+  e.sun_color = glm::vec3(0.7f);
+  e.sun_direction = glm::normalize(glm::vec3(-0.3f, -0.3f, 0.7f));
+  s.lights.clear();
+}
+
+scene::Camera block_camera(const scene::Scene& s, const map::TileScheme& scheme, const map::Block& b) {
+  map::Grid first = scheme.block_first_cell(b);
+  float side = float(scheme.cells_per_block * map::kCellUnits);
+  glm::vec2 centre(float(first.x * map::kCellUnits) + side * 0.5f, float(first.y * map::kCellUnits) + side * 0.5f);
+  scene::Bounds bb = s.bounds();
+  float top = bb.empty() ? 1000.0f : bb.max.z, bottom = bb.empty() ? -1000.0f : bb.min.z;
+  scene::Camera c;
+  c.orthographic = true;
+  c.position = {centre.x, centre.y, top + 100.0f};
+  c.target = {centre.x, centre.y, bottom};
+  c.up = {0.0f, 1.0f, 0.0f};  // north up
+  c.ortho_height = side;
+  c.near_plane = 1.0f;
+  c.far_plane = top - bottom + 200.0f;
+  return c;
+}
+
+BlockRenderer::BlockRenderer(const RenderChoices& choices) : choices_(choices) {
+  if (choices_.renderer != "raster" && choices_.renderer != "trace")
+    throw Error(fmt::format("--renderer {}: lx map takes raster or trace", choices_.renderer));
+}
+
+BlockRenderer::~BlockRenderer() = default;
+
+std::string BlockRenderer::key() const {
+  const RenderChoices& c = choices_;
+  if (c.renderer == "raster") return fmt::format("raster msaa {} anisotropy {}", c.msaa, c.anisotropy);
+  return fmt::format("trace spp {} light {} shadows {} area {} sampling {} sequence {} seed {} bounces {}", c.spp,
+                     c.light_samples, c.shadows, c.area_mode, c.light_sampling, c.sequence, c.seed, c.bounces);
+}
+
+image::Image BlockRenderer::render(scene::Scene& s, const map::TileScheme& scheme, const map::Block& b, Context& ctx) {
+  apply_map_lighting(s);
+  scene::Camera cam = block_camera(s, scheme, b);
+  scene::bake_particles(s, cam);
+  RenderChoices c = choices_;
+  c.width = c.height = scheme.block_px();
+  image::Image out;
+  if (c.renderer == "raster") {
+    if (!gl_) gl_ = raster::Context::headless();
+    raster::Renderer r(*gl_, s, tes3::texture_decoder());
+    raster::Image img = r.render(cam, raster_options(c));
+    for (const auto& w : r.warnings()) ctx.warn("raster: " + w);
+    out.width = img.width, out.height = img.height;
+    out.pixels = std::move(img.pixels);
+  } else {
+    trace::Tracer tracer(s, tes3::texture_decoder());
+    trace::TraceResult r = tracer.render(cam, trace_options(c));
+    for (const auto& w : tracer.warnings()) ctx.warn("trace: " + w);
+    out.width = uint32_t(r.color.width), out.height = uint32_t(r.color.height);
+    out.pixels = std::move(r.rgba8);
+  }
+  if (out.width != uint32_t(c.width) || out.height != uint32_t(c.height))
+    throw Error(fmt::format("a {}x{} render for a {}-pixel block", out.width, out.height, c.width));
+  return out;
+}
+
+}  // namespace lx::cli
