@@ -143,7 +143,13 @@ struct Builder {
       std::string path = vfs::Vfs::resolve_mesh(model);
       const PlacedModel& placed = models.place(path);
       parsed = placed.model;
-      if (!parsed || !parsed->ok() || !placed.drawable()) {
+      if (parsed && parsed->ok() && !placed.drawable()) {
+        // Read, with nothing to draw: editor markers, models of collision
+        // or empty nodes alone. OpenMW draws nothing for them either
+        // (components/nifosg/nifloader.cpp skips RootCollisionNode and
+        // EditorMarker subtrees), so no placeholder, and lx check agrees
+        // that nothing is missing.
+      } else if (!parsed || !parsed->ok()) {
         MissingModel& m = missing[path];
         m.path = path;
         m.cell = cell_label;

@@ -338,15 +338,15 @@ TEST(ContentCheckRealMods, EveryOaabCellBuildsWithWhatTheCheckFinds) {
     for (const auto& m : report.missing_models) built_missing.insert(m.path);
     for (const auto& m : cc.models)
       if (!m.ok()) checked_missing.insert(m.path);
-    // A present model with nothing to draw (markers made of collision
-    // only) is 'missing' to the build but fine to the check.
-    for (const auto& p : checked_missing) EXPECT_TRUE(built_missing.count(p)) << p;
-    for (const auto& p : built_missing)
-      if (!checked_missing.count(p)) {
-        std::shared_ptr<const ParsedModel> pm = o.models->get(p);
-        EXPECT_TRUE(pm->ok() && pm->shapes.empty()) << p;
-      }
-    EXPECT_GE(s.instances.size(), report.references - cc.lights_without_model);
+    // A present model with nothing to draw (markers made of collision or
+    // empty nodes alone) is placed as nothing, not as missing.
+    EXPECT_EQ(built_missing, checked_missing);
+    // Every placed reference gives an instance, but those whose model has
+    // nothing to draw.
+    size_t nothing_to_draw = 0;
+    for (const auto& m : cc.models)
+      if (m.ok() && o.models->get(m.path)->shapes.empty()) nothing_to_draw += m.references;
+    EXPECT_GE(s.instances.size() + nothing_to_draw, report.references - cc.lights_without_model);
   }
 }
 
