@@ -34,6 +34,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   add_render(app, ctx);
   add_export(app, ctx);
   add_map(app, ctx);
+  add_batch(app, ctx);
   add_check(app, ctx);
 
   try {

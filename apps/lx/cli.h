@@ -43,6 +43,7 @@ void add_scene(CLI::App& app, Context& ctx);
 void add_render(CLI::App& app, Context& ctx);
 void add_export(CLI::App& app, Context& ctx);
 void add_map(CLI::App& app, Context& ctx);
+void add_batch(CLI::App& app, Context& ctx);
 void add_check(CLI::App& app, Context& ctx);
 
 }  // namespace lx::cli

@@ -2,11 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "core/error.h"
-#include "raster/renderer.h"
 #include "scene/particles.h"
-#include "tes3/textures.h"
-#include "trace/trace.h"
 
 namespace lx::cli {
 
@@ -37,15 +33,8 @@ scene::Camera block_camera(const scene::Scene& s, const map::TileScheme& scheme,
   return c;
 }
 
-BlockRenderer::BlockRenderer(const RenderChoices& choices) : choices_(choices) {
-  if (choices_.renderer != "raster" && choices_.renderer != "trace")
-    throw Error(fmt::format("--renderer {}: lx map takes raster or trace", choices_.renderer));
-}
-
-BlockRenderer::~BlockRenderer() = default;
-
 std::string BlockRenderer::key() const {
-  const RenderChoices& c = choices_;
+  const RenderChoices& c = renderer_.choices();
   if (c.renderer == "raster") return fmt::format("raster msaa {} anisotropy {}", c.msaa, c.anisotropy);
   return fmt::format("trace spp {} light {} shadows {} area {} sampling {} sequence {} seed {} bounces {}", c.spp,
                      c.light_samples, c.shadows, c.area_mode, c.light_sampling, c.sequence, c.seed, c.bounces);
@@ -55,26 +44,7 @@ image::Image BlockRenderer::render(scene::Scene& s, const map::TileScheme& schem
   apply_map_lighting(s);
   scene::Camera cam = block_camera(s, scheme, b);
   scene::bake_particles(s, cam);
-  RenderChoices c = choices_;
-  c.width = c.height = scheme.block_px();
-  image::Image out;
-  if (c.renderer == "raster") {
-    if (!gl_) gl_ = raster::Context::headless();
-    raster::Renderer r(*gl_, s, tes3::texture_decoder());
-    raster::Image img = r.render(cam, raster_options(c));
-    for (const auto& w : r.warnings()) ctx.warn("raster: " + w);
-    out.width = img.width, out.height = img.height;
-    out.pixels = std::move(img.pixels);
-  } else {
-    trace::Tracer tracer(s, tes3::texture_decoder());
-    trace::TraceResult r = tracer.render(cam, trace_options(c));
-    for (const auto& w : tracer.warnings()) ctx.warn("trace: " + w);
-    out.width = uint32_t(r.color.width), out.height = uint32_t(r.color.height);
-    out.pixels = std::move(r.rgba8);
-  }
-  if (out.width != uint32_t(c.width) || out.height != uint32_t(c.height))
-    throw Error(fmt::format("a {}x{} render for a {}-pixel block", out.width, out.height, c.width));
-  return out;
+  return renderer_.render(s, cam, scheme.block_px(), scheme.block_px(), ctx);
 }
 
 }  // namespace lx::cli

@@ -10,7 +10,7 @@
 #include "lx/cli.h"
 #include "lx/render_options.h"
 #include "map/scheme.h"
-#include "raster/context.h"
+#include "lx/scene_renderer.h"
 #include "scene/scene.h"
 
 namespace lx::cli {
@@ -30,8 +30,7 @@ scene::Camera block_camera(const scene::Scene& s, const map::TileScheme& scheme,
 class BlockRenderer {
  public:
   // `choices`: renderer (raster or trace), msaa and the tracer's options.
-  explicit BlockRenderer(const RenderChoices& choices);
-  ~BlockRenderer();
+  explicit BlockRenderer(const RenderChoices& choices) : renderer_(choices, "lx map") {}
   // The scene's lighting is replaced (apply_map_lighting) and its particles
   // baked for the camera; returns block_px x block_px RGBA, rows top down.
   image::Image render(scene::Scene& s, const map::TileScheme& scheme, const map::Block& b, Context& ctx);
@@ -39,8 +38,7 @@ class BlockRenderer {
   std::string key() const;
 
  private:
-  RenderChoices choices_;
-  std::unique_ptr<raster::Context> gl_;  // made on the first raster render, kept for the next
+  SceneRenderer renderer_;
 };
 
 }  // namespace lx::cli

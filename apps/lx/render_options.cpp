@@ -10,21 +10,22 @@
 
 namespace lx::cli {
 
-void add_render_options(CLI::App* cmd, RenderChoices& c) {
+void add_render_options(CLI::App* cmd, RenderChoices& c, bool one_image) {
   cmd->add_option("--renderer", c.renderer, "raster (OpenGL), trace (CPU ray tracer) or compare (both and their difference)")
       ->check(CLI::IsMember({"raster", "trace", "compare"}));
-  cmd->add_option("-o,--out", c.out, "Output PNG");
-  cmd->add_flag("--window", c.window, "Open an interactive window instead (rasterizer; needs a display)");
+  if (one_image) cmd->add_option("-o,--out", c.out, "Output PNG");
+  if (one_image) cmd->add_flag("--window", c.window, "Open an interactive window instead (rasterizer; needs a display)");
   cmd->add_option("--width", c.width, "Image width")->check(CLI::Range(1, 16384));
   cmd->add_option("--height", c.height, "Image height")->check(CLI::Range(1, 16384));
-  cmd->add_option("--camera", c.camera, "Eye position X,Y,Z (world units; needs --look-at)");
-  cmd->add_option("--look-at", c.look_at, "Point the camera looks at, X,Y,Z");
+  if (one_image) cmd->add_option("--camera", c.camera, "Eye position X,Y,Z (world units; needs --look-at)");
+  if (one_image) cmd->add_option("--look-at", c.look_at, "Point the camera looks at, X,Y,Z");
   cmd->add_option("--fov", c.fov, "Vertical field of view, degrees")->check(CLI::Range(1.0f, 170.0f));
   cmd->add_option("--view", c.view, "Framing without --camera: auto (inside interiors, above exteriors) or top (orthographic map)")
       ->check(CLI::IsMember({"auto", "top"}));
-  cmd->add_option("--model", c.model,
-                  "One model instead of a cell, lit as NifSkope lights it: a path the data resolves "
-                  "(meshes\\x.nif) or a file");
+  if (one_image)
+    cmd->add_option("--model", c.model,
+                    "One model instead of a cell, lit as NifSkope lights it: a path the data resolves "
+                    "(meshes\\x.nif) or a file");
   cmd->add_option("--time", c.time,
                   "Seconds since the cell (or --model) loaded: the moment NIF particle systems are shown at "
                   "(0: their saved state)")
@@ -43,7 +44,8 @@ void add_render_options(CLI::App* cmd, RenderChoices& c) {
   cmd->add_option("--debug-radius", c.debug_radius, "Radius of the --debug-lights balls, world units")
       ->check(CLI::Range(0.1f, 10000.0f))->group(r);
   cmd->add_flag("--glow", c.glow, "A soft halo around each light")->group(r);
-  cmd->add_option("--frames", c.warm_frames, "Draw this many more frames after the first and report the median (warm) frame time")
+  if (one_image)
+    cmd->add_option("--frames", c.warm_frames, "Draw this many more frames after the first and report the median (warm) frame time")
       ->check(CLI::Range(0, 10000))->group(r);
   cmd->add_option("--anisotropy", c.anisotropy, "Anisotropic filtering, 1 (off) to the driver's limit")
       ->check(CLI::Range(1.0f, 16.0f))->group(r);
@@ -58,12 +60,24 @@ void add_render_options(CLI::App* cmd, RenderChoices& c) {
   cmd->add_option("--seed", c.seed, "Sample seed (the image depends on it, never on the thread count)")->group(t);
   cmd->add_option("--light-size", c.light_size, "Emitter radius of every light, world units (default: from its model)")
       ->check(CLI::Range(0.0f, 100000.0f))->group(t);
-  cmd->add_option("--progressive", c.progressive, "One sample per pixel a pass; rewrite --out every N passes")
-      ->check(CLI::Range(0, 65536))->group(t);
+  if (one_image)
+    cmd->add_option("--progressive", c.progressive, "One sample per pixel a pass; rewrite --out every N passes")
+        ->check(CLI::Range(0, 65536))->group(t);
   cmd->add_option("--threads", c.threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024))->group(t);
-  cmd->add_option("--exr", c.exr, "Also write the float image (OpenEXR)")->group(t);
+  if (one_image)
+    cmd->add_option("--exr", c.exr, "Also write the float image (OpenEXR)")->group(t);
   cmd->add_option("--compare-tolerance", c.compare_tolerance, "compare: channel difference the difference panel ignores")
       ->check(CLI::Range(0, 255))->group(t);
+}
+
+std::string picture_key(const RenderChoices& c) {
+  return fmt::format(
+      "{} {}x{} cam '{}' '{}' fov {} view {} time {} att {} mode {} max {} fog {} amb {} clamp {} msaa {} debug {} {} "
+      "glow {} aniso {} shadows {} area {} sampling {} seq {} spp {} ls {} bounces {} seed {} size {}",
+      c.renderer, c.width, c.height, c.camera, c.look_at, c.fov.value_or(-1.0f), c.view, c.time, c.attenuation,
+      c.light_mode, c.max_lights, !c.no_fog, !c.no_ambient, !c.no_clamp, c.msaa, c.debug_lights, c.debug_radius, c.glow,
+      c.anisotropy, c.shadows, c.area_mode, c.light_sampling, c.sequence, c.spp, c.light_samples, c.bounces, c.seed,
+      c.light_size.value_or(-1.0f));
 }
 
 glm::vec3 parse_point(const std::string& text, const char* option) {

@@ -56,7 +56,14 @@ struct RenderChoices {
   int compare_tolerance = 8;  // --renderer compare: per channel, for the difference panel
 };
 
-void add_render_options(CLI::App* cmd, RenderChoices& c);
+// one_image = false (lx batch): without the options that name one picture
+// or one camera (--out, --window, --camera, --look-at, --model, --frames,
+// --progressive, --exr).
+void add_render_options(CLI::App* cmd, RenderChoices& c, bool one_image = true);
+
+// Every choice that changes the picture (not --out, --threads or how
+// progress is shown), as text for input hashes (lx batch).
+std::string picture_key(const RenderChoices& c);
 
 // "X,Y,Z" to a point; throws lx::Error naming the option otherwise.
 glm::vec3 parse_point(const std::string& text, const char* option);

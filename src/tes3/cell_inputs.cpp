@@ -60,7 +60,7 @@ std::string InputHasher::file_hash(const std::string& path) {
   return h;
 }
 
-void InputHasher::add_cells(Hasher& h, const std::vector<const MergedCell*>& cells) {
+void InputHasher::add_cells(Hasher& h, const std::vector<const MergedCell*>& cells, CellCheck* first) {
   for (const MergedCell* c : cells) {
     const esm::Cell& hd = c->header;
     h.text("cell").text(hd.name).text(hd.region).value(hd.flags).value(hd.grid_x).value(hd.grid_y);
@@ -82,6 +82,7 @@ void InputHasher::add_cells(Hasher& h, const std::vector<const MergedCell*>& cel
     for (const TerrainTextureCheck& t : cc.terrain)
       h.value(t.index).text(t.resolved ? *t.resolved + ":" + file_hash(*t.resolved) : "unresolved");
   }
+  if (first && !check.cells.empty()) *first = std::move(check.cells.front());
 }
 
 std::string InputHasher::exterior(int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
@@ -97,11 +98,11 @@ std::string InputHasher::exterior(int32_t x0, int32_t y0, int32_t x1, int32_t y1
   return h.hex();
 }
 
-std::string InputHasher::cell(const MergedCell& c) {
+std::string InputHasher::cell(const MergedCell& c, CellCheck* check) {
   Hasher h;
   h.text("lx cell inputs v1");
   if (!c.interior()) add_land(h, world_, c.header.grid_x, c.header.grid_y);
-  add_cells(h, {&c});
+  add_cells(h, {&c}, check);
   return h.hex();
 }
 

@@ -22,6 +22,8 @@ class Vfs;
 
 namespace lx::tes3 {
 
+struct CellCheck;  // content_check.h
+
 class InputHasher {
  public:
   InputHasher(const World& world, const vfs::Vfs& vfs, ModelLibrary& models)
@@ -29,11 +31,12 @@ class InputHasher {
 
   // The cells [x0, x1] x [y0, y1] (those that exist, and their LAND).
   std::string exterior(int32_t x0, int32_t y0, int32_t x1, int32_t y1);
-  // One cell, interior or exterior, as tes3::build_cell with radius 0 reads it.
-  std::string cell(const MergedCell& cell);
+  // One cell, interior or exterior, as tes3::build_cell with radius 0 reads
+  // it; `check`, when given, receives what lx check says of the cell.
+  std::string cell(const MergedCell& cell, CellCheck* check = nullptr);
 
  private:
-  void add_cells(Hasher& h, const std::vector<const MergedCell*>& cells);
+  void add_cells(Hasher& h, const std::vector<const MergedCell*>& cells, CellCheck* first = nullptr);
   std::string file_hash(const std::string& path);  // "-" when the VFS has no such file
 
   const World& world_;
