@@ -7,7 +7,7 @@ OUT  ?= out
 T    ?= all
 S    ?= 300
 
-.PHONY: all deps configure build demo test test-asan test-tsan test-blender bench bench-cycles fuzz fuzz-smoke clean
+.PHONY: all deps configure build demo test test-asan test-tsan test-blender test-web test-slurm bench bench-cycles fuzz fuzz-smoke clean
 
 all: build
 
@@ -33,6 +33,18 @@ test: build
 # headless and checks it (tests/blender/check_import.py).
 test-blender: build
 	bash scripts/test-blender.sh
+
+# The map viewer in Debian's chromium (playwright-core): lx map of the
+# sample exterior served on 127.0.0.1, loaded, zoomed, hovered and clicked
+# (scripts/test-web.sh; installs chromium when missing).
+test-web: build
+	bash scripts/test-web.sh
+
+# lx map and lx batch sharded on a real single-node Slurm (slurm-wlm and
+# munge, installed when missing, started as root on ports of their own and
+# stopped after): the tiles equal a single-process run (scripts/test-slurm.sh).
+test-slurm: build
+	bash scripts/test-slurm.sh
 
 # ASan and TSan builds at -O1 -g1 (CMakePresets.json): line tables are all a
 # sanitizer report needs, and against -O2 -g they compile the heaviest files
