@@ -9,3 +9,8 @@ if(bench_srcs)
   # Benchmarks on real files find realdata beside the checkout, as the tests do.
   target_compile_definitions(lx_bench PRIVATE LX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+if(bench_srcs AND TARGET lx)
+  # map_bench.cpp runs the lx binary (its own process: peak memory, exit code).
+  add_dependencies(lx_bench lx)
+  target_compile_definitions(lx_bench PRIVATE LX_BINARY="$<TARGET_FILE:lx>")
+endif()

@@ -174,20 +174,21 @@ ShardStats render_shard(const MapArgs& a, const map::Shard& shard, const fs::pat
           entries.push_back(cell_entry(*it->second, lw, scheme));
         }
       }
-    // The scene is the block and a ring of cells around it, so that an
-    // object or a slope that crosses a cell edge is drawn on both sides of
-    // it and no seam shows; the camera frames the block alone.
+    // The scene is the block's ground and the objects of the block and of a
+    // ring of cells around it, so that an object that crosses a cell edge
+    // is drawn on both sides of it and no seam shows; the camera frames
+    // the block alone.
     tes3::CellSpec spec;
-    spec.grid = {{first.x + k / 2, first.y + k / 2}};
+    spec.grid = {{first.x, first.y}};
     tes3::BuildOptions bo;
-    bo.radius = k / 2 + 1;
+    bo.terrain = tes3::GridRange{first.x, first.y, first.x + k - 1, first.y + k - 1};
+    bo.cells = tes3::GridRange{first.x - 1, first.y - 1, first.x + k, first.y + k};
     Hasher h;
     h.text("lx map block v1").text(LX_VERSION).text(scheme.key()).text(renderer.key()).value(b.bx).value(b.by);
     if (block_cells.empty())
       h.text("empty");
     else
-      h.text(inputs.exterior(spec.grid->first - bo.radius, spec.grid->second - bo.radius, spec.grid->first + bo.radius,
-                             spec.grid->second + bo.radius));
+      h.text(inputs.exterior(bo.cells->x0, bo.cells->y0, bo.cells->x1, bo.cells->y1));
     std::string key = h.hex();
 
     fs::path stamp = stamp_path(root, b);

@@ -230,10 +230,13 @@ scene::Scene build_cell(const World& world, const vfs::Vfs& vfs, ModelLibrary& l
   Builder b{world, vfs, SceneModels(scene, library, vfs, options.time), scene, options, report, {}};
 
   std::vector<const MergedCell*> cells;
+  GridRange around, ground;
   if (spec.grid) {
     auto [gx, gy] = *spec.grid;
-    for (int y = gy - options.radius; y <= gy + options.radius; ++y)
-      for (int x = gx - options.radius; x <= gx + options.radius; ++x)
+    around = options.cells.value_or(GridRange{gx - options.radius, gy - options.radius, gx + options.radius, gy + options.radius});
+    ground = options.terrain.value_or(around);
+    for (int y = around.y0; y <= around.y1; ++y)
+      for (int x = around.x0; x <= around.x1; ++x)
         if (const MergedCell* c = world.exterior(x, y)) cells.push_back(c);
     if (cells.empty() && !world.land(gx, gy))
       throw Error(fmt::format("no exterior cell at {},{}", gx, gy));
@@ -252,9 +255,8 @@ scene::Scene build_cell(const World& world, const vfs::Vfs& vfs, ModelLibrary& l
     for (const auto& [key, ref] : c->refs) b.add_ref(ref, c->label());
 
   if (spec.grid) {
-    auto [gx, gy] = *spec.grid;
-    for (int y = gy - options.radius; y <= gy + options.radius; ++y)
-      for (int x = gx - options.radius; x <= gx + options.radius; ++x) {
+    for (int y = ground.y0; y <= ground.y1; ++y)
+      for (int x = ground.x0; x <= ground.x1; ++x) {
         std::string grid = fmt::format("{},{}", x, y);
         size_t first = scene.instances.size();
         add_terrain(world, x, y, b.models, scene);

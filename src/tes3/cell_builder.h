@@ -28,9 +28,20 @@ struct CellSpec {
   std::string label() const;
 };
 
+// Exterior cells [x0, x1] x [y0, y1].
+struct GridRange {
+  int32_t x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool contains(int32_t x, int32_t y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
+};
+
 struct BuildOptions {
   // Exteriors: also the cells within this many grid steps (1 gives 3x3).
   int radius = 0;
+  // Exteriors: these cells' references instead of radius's square, and
+  // terrain and water for `terrain` only (lx map: a block of cells and the
+  // ring around it, whose objects may reach into the block but whose
+  // ground lies outside the picture).
+  std::optional<GridRange> cells, terrain;
   // Emitter size for lights without a model (the ray tracer's sphere).
   float default_light_size = 8.0f;
   // Seconds since the cell loaded: the moment its particle systems show.
