@@ -127,7 +127,7 @@ nlohmann::json cell_entry(const tes3::MergedCell& c, const LoadedWorld& lw, cons
 }
 
 struct ShardStats {
-  size_t blocks = 0, rendered = 0, skipped = 0, empty = 0, cells = 0, tiles = 0;
+  size_t blocks = 0, rendered = 0, skipped = 0, empty = 0, failed = 0, cells = 0, tiles = 0;
   double seconds = 0;
 };
 
@@ -208,11 +208,23 @@ ShardStats render_shard(const MapArgs& a, const map::Shard& shard, const fs::pat
       ++st.skipped;
     } else {
       image::Image picture(uint32_t(scheme.block_px()), uint32_t(scheme.block_px()));  // transparent
+      std::string error;
       if (!block_cells.empty()) {
-        tes3::BuildReport report;
-        scene::Scene s = tes3::build_cell(w, *lw.vfs, library, spec, bo, report);
-        picture = renderer.render(s, scheme, b, ctx);
-        ++st.rendered;
+        try {
+          tes3::BuildReport report;
+          scene::Scene s = tes3::build_cell(w, *lw.vfs, library, spec, bo, report);
+          picture = renderer.render(s, scheme, b, ctx);
+          ++st.rendered;
+        } catch (const Error& e) {
+          // One block that cannot be built or drawn does not stop the map:
+          // it stays transparent, is named in map.json, and a rerun tries
+          // it again (its stamp holds no hash of its inputs).
+          error = e.what();
+          ctx.warn(fmt::format("lx map: block {},{}: {}", b.bx, b.by, error));
+          ctx.status = 1;
+          ++st.failed;
+          for (auto& c : entries) c["error"] = error;
+        }
       } else {
         ++st.empty;
       }
@@ -222,7 +234,8 @@ ShardStats render_shard(const MapArgs& a, const map::Shard& shard, const fs::pat
                      tiles_written);
           ++st.tiles;
         }
-      nlohmann::json s = {{"hash", key}, {"block", {b.bx, b.by}}, {"scheme", scheme.key()}, {"cells", entries}};
+      nlohmann::json s = {
+          {"hash", error.empty() ? key : "failed"}, {"block", {b.bx, b.by}}, {"scheme", scheme.key()}, {"cells", entries}};
       std::string text = s.dump(1) + "\n";
       write_file(stamp, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
     }
@@ -232,7 +245,7 @@ ShardStats render_shard(const MapArgs& a, const map::Shard& shard, const fs::pat
     double rate = secs > 0 ? double(st.cells) / secs : 0.0;
     size_t left = mine.size() - n - 1;
     bar.set_status(fmt::format("{} cells, {:.1f} cells/s, {:.0f} s left", st.cells, rate,
-                               n + 1 > 0 ? secs / double(n + 1) * double(left) : 0.0));
+                               secs / double(n + 1) * double(left)));
   }
   bar.finish();
   st.seconds = seconds_since(t0);
@@ -263,6 +276,7 @@ void run_map(MapArgs& a, Context& ctx) {
                       {"rendered", st.rendered},
                       {"skipped", st.skipped},
                       {"empty", st.empty},
+                      {"failed", st.failed},
                       {"cells", st.cells},
                       {"tiles_written", st.tiles},
                       {"seconds", st.seconds},
