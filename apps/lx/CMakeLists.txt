@@ -37,8 +37,16 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp
   COMMENT "Embedding the map viewer and Leaflet")
 list(APPEND cli_srcs ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
 
+add_custom_target(lx_git_version
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/lx_git_version.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_version.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/lx_git_version.h
+  COMMENT "lx --version: git describe")
+
 add_library(lx_cli STATIC ${cli_srcs})
+add_dependencies(lx_cli lx_git_version)
 target_include_directories(lx_cli PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/apps)
+target_include_directories(lx_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(lx_cli PRIVATE LX_DEFAULT_SAMPLE_DIR="${CMAKE_BINARY_DIR}/sample" LX_VERSION="${PROJECT_VERSION}")
 target_link_libraries(lx_cli PUBLIC lx_raster lx_trace lx_gltf lx_map lx_tes3 lx_sample lx_vfs lx_formats lx_core CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 
@@ -52,7 +60,7 @@ file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(cli_tests)
   add_executable(lx_cli_tests ${cli_tests})
   target_link_libraries(lx_cli_tests PRIVATE lx_cli GTest::gtest GTest::gmock GTest::gtest_main)
-  target_compile_definitions(lx_cli_tests PRIVATE LX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(lx_cli_tests PRIVATE LX_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LX_VERSION_FOR_TEST="${PROJECT_VERSION}")
   target_precompile_headers(lx_cli_tests PRIVATE <gtest/gtest.h> <CLI/CLI.hpp> <nlohmann/json.hpp>)
   gtest_discover_tests(lx_cli_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/progress.h"
+#include "lx_git_version.h"
 
 namespace lx::cli {
 
@@ -13,15 +14,13 @@ void Context::print_json(const nlohmann::json& j) const {
   out << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
 }
 
-int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
-  Context ctx{out, err};
-  CLI::App app{"lx: tools for Morrowind-format (TES3) game data", "lx"};
-  app.require_subcommand(1);
-  bool quiet = false;
-  app.add_flag("-q,--quiet", quiet, "No progress output");
-  app.fallthrough();  // --quiet anywhere on the line, after the subcommand too
-  app.parse_complete_callback([&] { Progress::set_quiet(quiet); });
+std::string version_text() {
+  std::string v = "lx (lxengine) " LX_VERSION;
+  if (*LX_GIT_DESCRIBE) v += std::string(" (git ") + LX_GIT_DESCRIBE + ")";
+  return v;
+}
 
+void add_commands(CLI::App& app, Context& ctx) {
   add_info(app, ctx);
   add_esm(app, ctx);
   add_bsa(app, ctx);
@@ -36,6 +35,19 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   add_map(app, ctx);
   add_batch(app, ctx);
   add_check(app, ctx);
+  add_help_examples(app);
+}
+
+int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  Context ctx{out, err};
+  CLI::App app{"lx: tools for Morrowind-format (TES3) game data", "lx"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", version_text(), "The version, and the git commit it was built from");
+  bool quiet = false;
+  app.add_flag("-q,--quiet", quiet, "No progress output");
+  app.fallthrough();  // --quiet anywhere on the line, after the subcommand too
+  app.parse_complete_callback([&] { Progress::set_quiet(quiet); });
+  add_commands(app, ctx);
 
   try {
     app.parse(argc, argv);

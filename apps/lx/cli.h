@@ -29,6 +29,14 @@ struct Context {
 };
 
 int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
+
+// "lx (lxengine) 0.1.0 (git v0.1.0-12-gabcdef)": lx --version.
+std::string version_text();
+// Every subcommand, with an example in each one's --help (help_examples.cpp).
+void add_commands(CLI::App& app, Context& ctx);
+void add_help_examples(CLI::App& app);
+// "esm stats", "render", ...: the subcommands that have none of their own.
+std::vector<std::string> leaf_commands(CLI::App& app);
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 void add_info(CLI::App& app, Context& ctx);

@@ -5,6 +5,8 @@
 #include "lx/cli_test_support.h"
 #include "lx/info.h"
 
+#include <sstream>
+
 namespace lx {
 
 TEST(Cli, UsageErrorsExitTwo) {
@@ -14,6 +16,32 @@ TEST(Cli, UsageErrorsExitTwo) {
 }
 
 TEST(Cli, HelpExitsZero) { EXPECT_EQ(test::run_lx({"--help"}).code, 0); }
+
+TEST(Cli, VersionNamesTheProjectVersion) {
+  test::CliResult r = test::run_lx({"--version"});
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.out.rfind("lx (lxengine) " LX_VERSION_FOR_TEST, 0), 0u) << r.out;
+}
+
+// Every subcommand's --help ends with an example of it.
+TEST(Cli, EveryCommandsHelpHasAnExample) {
+  std::ostringstream o, e;
+  cli::Context ctx{o, e};
+  CLI::App app{"lx", "lx"};
+  cli::add_commands(app, ctx);
+  std::vector<std::string> leaves = cli::leaf_commands(app);
+  EXPECT_GE(leaves.size(), 20u);
+  for (const std::string& name : leaves) {
+    std::vector<std::string> args;
+    std::istringstream words(name);
+    for (std::string w; words >> w;) args.push_back(w);
+    args.push_back("--help");
+    test::CliResult r = test::run_lx(args);
+    EXPECT_EQ(r.code, 0) << name;
+    EXPECT_NE(r.out.find("Example"), std::string::npos) << "lx " << name << " --help has no example";
+    EXPECT_NE(r.out.find("lx " + args[0]), std::string::npos) << name;
+  }
+}
 
 TEST(Cli, InfoOnUnknownBytesIsBadInput) {
   test::TempDir dir;
