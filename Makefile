@@ -23,7 +23,10 @@ configure: build/release/build.ninja
 build: deps configure
 	cmake --build --preset release -j $(JOBS)
 
-demo: build
+# Only lx: the demo runs nothing else, and the test binaries are most of a
+# full build.
+demo: deps configure
+	cmake --build --preset release -j $(JOBS) --target lx
 	@bash scripts/demo.sh $(LX) $(OUT)
 
 test: build
