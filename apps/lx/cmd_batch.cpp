@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "core/hash.h"
 #include "core/mapped_file.h"
+#include "core/shared_write.h"
 #include "core/progress.h"
 #include "core/strings.h"
 #include "formats/image/raster_writer.h"
@@ -137,7 +138,8 @@ BatchStats render_cells(const BatchArgs& a, const map::Shard& shard, const fs::p
   for (size_t i = 0; i < cells.size(); ++i) list.push_back({{"name", names[i]}, {"label", to_utf8(cells[i]->label(), lw.encoding)}});
   nlohmann::json plan = {{"format", "lxengine-batch-plan"}, {"version", 1}, {"renderer", a.render.renderer},
                          {"width", a.render.width}, {"height", a.render.height}, {"cells", list}};
-  write_text(root / "state" / "plan.json", plan.dump(1) + "\n");
+  std::string plan_text = plan.dump(1) + "\n";  // every shard writes the same plan, perhaps at the same moment
+  write_file_shared(root / "state" / "plan.json", std::span(reinterpret_cast<const uint8_t*>(plan_text.data()), plan_text.size()));
 
   SceneRenderer renderer(a.render, "lx batch");
   tes3::ModelLibrary library(*lw.vfs);

@@ -25,6 +25,7 @@
 #include "core/error.h"
 #include "core/hash.h"
 #include "core/mapped_file.h"
+#include "core/shared_write.h"
 #include "core/progress.h"
 #include "formats/esm/light.h"
 #include "formats/image/raster_writer.h"
@@ -141,7 +142,9 @@ ShardStats render_shard(const MapArgs& a, const map::Shard& shard, const fs::pat
   scheme_json = scheme.to_json();
   fs::create_directories(root / "state" / "blocks");
   std::string scheme_text = scheme_json.dump(1) + "\n";
-  write_file(root / "state" / "scheme.json", std::span(reinterpret_cast<const uint8_t*>(scheme_text.data()), scheme_text.size()));
+  // Every shard writes the same scheme, perhaps at the same moment.
+  write_file_shared(root / "state" / "scheme.json",
+                    std::span(reinterpret_cast<const uint8_t*>(scheme_text.data()), scheme_text.size()));
 
   std::map<map::Grid, const tes3::MergedCell*> by_grid;
   for (const tes3::MergedCell* c : w.cells())
