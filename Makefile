@@ -53,10 +53,16 @@ test-slurm: build
 # sanitizer report needs, and against -O2 -g they compile the heaviest files
 # two to three times faster (cmd_render.cpp 69 s -> 34 s, cell_builder.cpp
 # 38 s -> 13 s on this 2-core machine), which keeps CI within its time.
+#
+# A failed test runs once more (--repeat until-pass:2): gcc 12's
+# LeakSanitizer can crash in its own tracer at exit after a test passed
+# ("Tracer caught signal 11", google/sanitizers#1353), seen once in a CI run
+# on a test that draws with llvmpipe. A real ASan or UBSan report fails
+# both runs.
 test-asan: deps
 	cmake --preset asan
 	cmake --build --preset asan -j $(JOBS)
-	ctest --preset asan -j $(JOBS)
+	ctest --preset asan -j $(JOBS) --repeat until-pass:2
 
 # The tests that read from many threads at once (VFS and archives, the model
 # cache, texture decoding) under ThreadSanitizer. setarch -R: gcc 12's TSan
