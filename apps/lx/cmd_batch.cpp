@@ -181,8 +181,7 @@ BatchStats render_cells(const BatchArgs& a, const map::Shard& shard, const fs::p
         tes3::BuildReport report;
         scene::Scene s = tes3::build_cell(w, *lw.vfs, library, spec_of(c), {}, report);
         double build_ms = ms_since(tb);
-        if (a.render.no_fog) s.environment.fog = false;
-        if (a.render.no_ambient) s.environment.ambient = s.environment.sun_color = glm::vec3(0.0f);
+        apply_scene_choices(s, a.render);
         scene::Framing framing;
         scene::Camera cam = choose_camera(s, a.render, &framing);
         scene::bake_particles(s, cam);

@@ -161,11 +161,7 @@ void run_render(RenderArgs& a, Context& ctx) {
   scene::Scene& s = built.scene;
   const nlohmann::json& missing = built.missing;
   double load_ms = built.load_ms, build_ms = built.build_ms;
-  if (c.no_fog) s.environment.fog = false;  // the tracer has no switch of its own: the scene is the one truth
-  if (c.no_ambient) {
-    s.environment.ambient = glm::vec3(0.0f);
-    s.environment.sun_color = glm::vec3(0.0f);
-  }
+  apply_scene_choices(s, c);
   scene::Framing framing;
   scene::Camera cam;
   if (!c.model.empty() && c.camera.empty() && c.look_at.empty()) {

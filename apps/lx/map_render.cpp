@@ -1,6 +1,5 @@
 #include "lx/map_render.h"
 
-#include <fmt/format.h>
 
 #include "scene/particles.h"
 
@@ -33,12 +32,7 @@ scene::Camera block_camera(const scene::Scene& s, const map::TileScheme& scheme,
   return c;
 }
 
-std::string BlockRenderer::key() const {
-  const RenderChoices& c = renderer_.choices();
-  if (c.renderer == "raster") return fmt::format("raster msaa {} anisotropy {}", c.msaa, c.anisotropy);
-  return fmt::format("trace spp {} light {} shadows {} area {} sampling {} sequence {} seed {} bounces {}", c.spp,
-                     c.light_samples, c.shadows, c.area_mode, c.light_sampling, c.sequence, c.seed, c.bounces);
-}
+std::string BlockRenderer::key() const { return picture_key(renderer_.choices()); }
 
 image::Image BlockRenderer::render(scene::Scene& s, const map::TileScheme& scheme, const map::Block& b, Context& ctx) {
   apply_map_lighting(s);

@@ -70,6 +70,11 @@ void add_render_options(CLI::App* cmd, RenderChoices& c, bool one_image) {
       ->check(CLI::Range(0, 255))->group(t);
 }
 
+void apply_scene_choices(scene::Scene& s, const RenderChoices& c) {
+  if (c.no_fog) s.environment.fog = false;
+  if (c.no_ambient) s.environment.ambient = s.environment.sun_color = glm::vec3(0.0f);
+}
+
 std::string picture_key(const RenderChoices& c) {
   return fmt::format(
       "{} {}x{} cam '{}' '{}' fov {} view {} time {} att {} mode {} max {} fog {} amb {} clamp {} msaa {} debug {} {} "

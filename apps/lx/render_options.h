@@ -61,6 +61,10 @@ struct RenderChoices {
 // --progressive, --exr).
 void add_render_options(CLI::App* cmd, RenderChoices& c, bool one_image = true);
 
+// --no-fog and --no-ambient, applied to the scene itself: neither renderer
+// has a switch of its own, the scene is the one truth (lx render, lx batch).
+void apply_scene_choices(scene::Scene& s, const RenderChoices& c);
+
 // Every choice that changes the picture (not --out, --threads or how
 // progress is shown), as text for input hashes (lx batch).
 std::string picture_key(const RenderChoices& c);
