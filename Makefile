@@ -54,15 +54,18 @@ test-slurm: build
 # two to three times faster (cmd_render.cpp 69 s -> 34 s, cell_builder.cpp
 # 38 s -> 13 s on this 2-core machine), which keeps CI within its time.
 #
-# A failed test runs once more (--repeat until-pass:2): gcc 12's
-# LeakSanitizer can crash in its own tracer at exit after a test passed
-# ("Tracer caught signal 11", google/sanitizers#1353), seen once in a CI run
-# on a test that draws with llvmpipe. A real ASan or UBSan report fails
-# both runs.
+# ASAN_OPTIONS holds intercept_tls_get_addr=0 (CMakePresets.json, test
+# preset asan): gcc 12's sanitizer runtime takes a dynamic TLS block whose
+# address is 16 bytes past a page boundary for glibc 2.19's layout and reads
+# the two words before it as a range, which crashes LeakSanitizer's tracer at
+# exit ("Tracer caught signal 11") after the test passed
+# (google/sanitizers#1322; later runtimes dropped that guess). Mesa's llvmpipe
+# driver is dlopen'd with such TLS, so a test that draws hit it twice in a
+# row in CI: a retry did not help, the heap layout repeats.
 test-asan: deps
 	cmake --preset asan
 	cmake --build --preset asan -j $(JOBS)
-	ctest --preset asan -j $(JOBS) --repeat until-pass:2
+	ctest --preset asan -j $(JOBS)
 
 # The tests that read from many threads at once (VFS and archives, the model
 # cache, texture decoding) under ThreadSanitizer. setarch -R: gcc 12's TSan
