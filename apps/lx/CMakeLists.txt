@@ -47,8 +47,8 @@ add_library(lx_cli STATIC ${cli_srcs})
 add_dependencies(lx_cli lx_git_version)
 target_include_directories(lx_cli PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/apps)
 target_include_directories(lx_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_compile_definitions(lx_cli PRIVATE LX_DEFAULT_SAMPLE_DIR="${CMAKE_BINARY_DIR}/sample" LX_VERSION="${PROJECT_VERSION}")
-target_link_libraries(lx_cli PUBLIC lx_raster lx_trace lx_gltf lx_map lx_tes3 lx_sample lx_vfs lx_formats lx_core CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+target_compile_definitions(lx_cli PRIVATE LX_VERSION="${PROJECT_VERSION}")
+target_link_libraries(lx_cli PUBLIC lx_engine lx_raster lx_trace lx_gltf lx_map lx_tes3 lx_sample lx_vfs lx_formats lx_core CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 
 # CLI11 and nlohmann_json dominate the compile time of every command file.
 target_precompile_headers(lx_cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp>)

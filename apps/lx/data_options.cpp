@@ -31,30 +31,17 @@ void add_data_options(CLI::App* app, DataOptions& opts) {
       ->group("Data");
 }
 
-vfs::Config data_config(const DataOptions& opts) {
-  vfs::Config cfg;
-  if (!opts.openmw_cfg.empty()) cfg.append(vfs::read_openmw_cfg(opts.openmw_cfg));
-  if (!opts.morrowind_ini.empty()) cfg.append(vfs::read_morrowind_ini(opts.morrowind_ini));
-  vfs::Config cli;
-  cli.data_dirs.assign(opts.data.begin(), opts.data.end());
-  cli.archives = opts.archives;
-  cli.content = opts.content;
-  if (!opts.encoding.empty()) cli.encoding = parse_code_page(opts.encoding);
-  cfg.append(cli);
-  return cfg;
+void print_diagnostics(const engine::Diagnostics& diag, Context& ctx) {
+  for (const std::string& w : diag.warnings) ctx.warn(w);
+  for (const std::string& e : diag.errors) ctx.err << "lx: " << e << "\n";
+  if (!diag.errors.empty()) ctx.status = 1;
 }
 
 vfs::Vfs build_vfs(const DataOptions& opts, Context& ctx) {
-  vfs::Config cfg = data_config(opts);
-  if (cfg.data_dirs.empty())
-    throw Error("no data folder: give --data DIR, --openmw-cfg FILE or --morrowind-ini FILE");
-  vfs::Vfs v(cfg);
-  for (const std::string& w : v.warnings()) ctx.warn(w);
-  for (const std::string& e : v.errors()) ctx.err << "lx: " << e << "\n";
-  if (!v.errors().empty()) ctx.status = 1;
+  engine::Diagnostics diag;
+  vfs::Vfs v = engine::open_vfs(opts, diag);
+  print_diagnostics(diag, ctx);
   return v;
 }
-
-CodePage data_code_page(const vfs::Vfs& vfs) { return vfs.encoding().value_or(CodePage::Win1252); }
 
 }  // namespace lx::cli

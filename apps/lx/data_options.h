@@ -20,27 +20,17 @@
 #include <CLI/CLI.hpp>
 
 #include "core/encoding.h"
+#include "engine/data_sources.h"
 #include "lx/cli.h"
-#include "vfs/config.h"
 #include "vfs/vfs.h"
 
 namespace lx::cli {
 
-struct DataOptions {
-  std::vector<std::string> data;
-  std::vector<std::string> archives;
-  std::vector<std::string> content;
-  std::string openmw_cfg;
-  std::string morrowind_ini;
-  std::string encoding;
-};
+// The options fill the engine's data sources (src/engine/data_sources.h).
+using DataOptions = engine::DataSources;
 
 // `opts` must outlive the parse (keep it in a shared_ptr the callback holds).
 void add_data_options(CLI::App* app, DataOptions& opts);
-
-// The configuration the options describe. Throws IoError when a named
-// configuration file cannot be read.
-vfs::Config data_config(const DataOptions& opts);
 
 // The VFS the options describe. Warnings go to ctx.err; errors that leave
 // the rest usable (a missing folder, a corrupt archive) too, and they set
@@ -48,6 +38,10 @@ vfs::Config data_config(const DataOptions& opts);
 vfs::Vfs build_vfs(const DataOptions& opts, Context& ctx);
 
 // --encoding, else the configuration's, else win1252.
-CodePage data_code_page(const vfs::Vfs& vfs);
+inline CodePage data_code_page(const vfs::Vfs& vfs) { return engine::code_page_of(vfs); }
+
+// Prints what went wrong without stopping the work: warnings as warnings,
+// errors as "lx: ..." lines that set ctx.status = 1.
+void print_diagnostics(const engine::Diagnostics& diag, Context& ctx);
 
 }  // namespace lx::cli

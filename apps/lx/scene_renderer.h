@@ -1,16 +1,15 @@
-// A scene and a camera to an RGBA picture, by the rasterizer (one headless
-// context kept for every picture) or the ray tracer: what lx map and
-// lx batch render with, picture after picture in one process.
+// lx map's and lx batch's renderer: the engine's SceneRenderer
+// (src/engine/scene_renderer.h) made from the render options, its warnings
+// printed once per process.
 #pragma once
 
 #include <memory>
-#include <set>
 #include <string>
 
+#include "engine/scene_renderer.h"
 #include "formats/image/image.h"
 #include "lx/cli.h"
 #include "lx/render_options.h"
-#include "raster/context.h"
 #include "scene/scene.h"
 
 namespace lx::cli {
@@ -19,16 +18,13 @@ class SceneRenderer {
  public:
   // `choices.renderer` is raster or trace (throws lx::Error otherwise).
   explicit SceneRenderer(const RenderChoices& choices, const char* command);
-  ~SceneRenderer();
-  // width x height RGBA, rows top down. A renderer's warnings are printed
-  // once per process, not once per picture.
+  // width x height RGBA, rows top down.
   image::Image render(const scene::Scene& s, const scene::Camera& camera, int width, int height, Context& ctx);
   const RenderChoices& choices() const { return choices_; }
 
  private:
   RenderChoices choices_;
-  std::unique_ptr<raster::Context> gl_;  // made on the first raster picture
-  std::set<std::string> warned_;
+  std::unique_ptr<engine::SceneRenderer> renderer_;
 };
 
 }  // namespace lx::cli

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "engine/cell_scene.h"
 #include "lx/world_loader.h"
 #include "tes3/cell_builder.h"
 #include "tes3/models.h"
@@ -31,17 +32,12 @@ nlohmann::json missing_json(const tes3::BuildReport& report, CodePage cp);
 nlohmann::json scene_summary(const scene::Scene& s, const tes3::BuildReport& report, CodePage cp);
 
 // A cell (or, with `model` set, one model as a model viewer shows it) built
-// into a scene: what lx render and lx export share. `command` names the
-// command in errors.
-struct BuiltScene {
-  LoadedWorld lw;
-  std::unique_ptr<tes3::ModelLibrary> library;  // the scene's textures and models point into it
-  scene::Scene scene;
-  nlohmann::json missing = nlohmann::json::array();  // missing_json's entries
-  double load_ms = 0, build_ms = 0;
-  bool model = false;  // a model on its own, not a cell
+// into a scene by the engine (src/engine/cell_scene.h): what lx render and
+// lx export share, with missing_json's entries. `command` names the command
+// in errors. Warnings are printed (report_missing) and set ctx.status = 1.
+struct BuiltScene : engine::BuiltScene {
+  nlohmann::json missing = nlohmann::json::array();
 };
-// Warnings are printed (report_missing) and set ctx.status = 1.
 BuiltScene build_scene(const DataOptions& data, const CellOptions& cell, const std::string& model, float time,
                        Context& ctx, const char* command);
 
