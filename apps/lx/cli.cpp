@@ -35,6 +35,7 @@ void add_commands(CLI::App& app, Context& ctx) {
   add_map(app, ctx);
   add_batch(app, ctx);
   add_check(app, ctx);
+  add_docs(app, ctx);
   add_help_examples(app);
 }
 
