@@ -7,7 +7,7 @@ OUT  ?= out
 T    ?= all
 S    ?= 300
 
-.PHONY: all deps configure build demo test test-asan test-tsan test-blender test-web test-slurm bench bench-cycles fuzz fuzz-smoke clean
+.PHONY: all deps configure build demo test test-asan test-tsan test-blender test-web test-slurm install package readme-images test-install test-package bench bench-cycles fuzz fuzz-smoke clean
 
 all: build
 
@@ -75,6 +75,30 @@ test-tsan: deps
 	cmake --preset tsan
 	cmake --build --preset tsan -j $(JOBS)
 	setarch $$(uname -m) -R ctest --preset tsan -j $(JOBS)
+
+# lx, the libraries, headers, CMake and pkg-config files, the man page, bash
+# completion and the Python module under PREFIX (cmake/install.cmake).
+PREFIX ?= /usr/local
+install: build
+	cmake --install build/release --prefix $(PREFIX)
+
+# build/package/lxengine_VERSION_amd64.deb (cmake/package.cmake).
+package: build
+	cpack --config build/release/CPackConfig.cmake -B build/package
+
+# The README's pictures (docs/images/), from the sample data.
+readme-images: build
+	bash scripts/readme-images.sh $(LX)
+
+# examples/ built against an installed tree, not the build tree, and run
+# (scripts/test-install.sh).
+test-install: build
+	bash scripts/test-install.sh build/release
+
+# The .deb installed (dpkg -i on a CI machine, else unpacked with dpkg -x)
+# and run: lx --version, lx sample, the man page, import lxengine.
+test-package: package
+	bash scripts/test-package.sh build/package
 
 bench: build
 	cmake --build --preset release -j $(JOBS) --target lx_bench
