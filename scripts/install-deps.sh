@@ -12,7 +12,8 @@ packages=(
   libstb-dev libsquish-dev libpng-dev zlib1g-dev libglm-dev
   libepoxy-dev libglfw3-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   libembree-dev libtbb-dev libopenexr-dev libassimp-dev libtinygltf-dev libxxhash-dev
-  pybind11-dev python3-dev python3-numpy python3-pytest
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-pil
+  libimgui-dev xvfb xauth
 )
 [ $# -gt 0 ] && packages=("$@")
 
