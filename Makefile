@@ -7,7 +7,7 @@ OUT  ?= out
 T    ?= all
 S    ?= 300
 
-.PHONY: all deps configure build demo test test-asan test-tsan test-blender test-web test-slurm install package readme-images test-install test-package bench bench-cycles fuzz fuzz-smoke clean
+.PHONY: all deps configure build demo test test-asan test-tsan test-blender test-web test-slurm install package readme-images test-install test-package bench bench-python bench-cycles fuzz fuzz-smoke clean
 
 all: build
 
@@ -99,6 +99,11 @@ test-install: build
 # and run: lx --version, lx sample, the man page, import lxengine.
 test-package: package
 	bash scripts/test-package.sh build/package
+
+# Reading every record of a Morrowind-sized plugin from Python: lxengine
+# against a plain Python reader of the record headers (python/bench_records.py).
+bench-python: build
+	PYTHONPATH=build/release/python /usr/bin/python3 python/bench_records.py
 
 bench: build
 	cmake --build --preset release -j $(JOBS) --target lx_bench
