@@ -43,12 +43,18 @@ add_custom_target(lx_git_version
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/lx_git_version.h
   COMMENT "lx --version: git describe")
 
+# lx view's panels: Debian's libimgui-dev, whose archive holds the GLFW and OpenGL 3 backends (the latter
+# loads GL itself); GLFW comes through lx_raster.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
 add_library(lx_cli STATIC ${cli_srcs})
 add_dependencies(lx_cli lx_git_version)
 target_include_directories(lx_cli PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/apps)
 target_include_directories(lx_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(lx_cli PRIVATE LX_VERSION="${PROJECT_VERSION}")
-target_link_libraries(lx_cli PUBLIC lx_engine lx_raster lx_trace lx_gltf lx_map lx_tes3 lx_sample lx_vfs lx_formats lx_core CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(lx_cli PUBLIC lx_engine lx_raster lx_trace lx_gltf lx_map lx_tes3 lx_sample lx_vfs lx_formats lx_core CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
+  PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 
 # CLI11 and nlohmann_json dominate the compile time of every command file.
 target_precompile_headers(lx_cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp>)

@@ -36,6 +36,7 @@ void add_commands(CLI::App& app, Context& ctx) {
   add_batch(app, ctx);
   add_check(app, ctx);
   add_docs(app, ctx);
+  add_view(app, ctx);
   add_help_examples(app);
 }
 

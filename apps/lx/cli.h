@@ -54,5 +54,6 @@ void add_map(CLI::App& app, Context& ctx);
 void add_batch(CLI::App& app, Context& ctx);
 void add_check(CLI::App& app, Context& ctx);
 void add_docs(CLI::App& app, Context& ctx);
+void add_view(CLI::App& app, Context& ctx);
 
 }  // namespace lx::cli

@@ -18,6 +18,7 @@
 #include "formats/image/raster_writer.h"
 #include "lx/cli.h"
 #include "lx/render_options.h"
+#include "lx/view_app.h"
 #include "lx/world_loader.h"
 #include "lx/world_options.h"
 #include "raster/context.h"
@@ -155,6 +156,9 @@ void run_render(RenderArgs& a, Context& ctx) {
   if (c.window && c.renderer != "raster") throw Error("lx render: --window shows the rasterizer only");
   if (!c.exr.empty() && c.renderer == "raster") throw Error("lx render: --exr needs --renderer trace or compare");
   if (c.no_clamp && c.renderer != "trace") throw Error("lx render: --no-clamp needs --renderer trace");
+
+  // A cell in a window is lx view's window; a model keeps the plain one (raster::run_window).
+  if (c.window && c.model.empty()) return run_view(a.data, a.cell, c, "", ctx);
 
   BuiltScene built = build_scene(a.data, a.cell, c.model, c.time, ctx, "lx render");
   LoadedWorld& lw = built.lw;

@@ -30,6 +30,9 @@ const std::map<std::string, std::string>& examples() {
       {"render",
        "lx render --out hall.png   (the sample hall)\n"
        "  lx render --openmw-cfg openmw.cfg --cell \"Balmora, Guild of Mages\" --renderer trace --out mages.png"},
+      {"view",
+       "lx view   (the sample hall)\n"
+       "  lx view --openmw-cfg openmw.cfg --cell \"Balmora, Guild of Mages\" --script shots.txt"},
       {"check", "lx check --data \"Data Files\" --content OAAB_Data.esm --content OAAB_Cells.ESP"},
       {"completion bash", "lx completion bash > ~/.local/share/bash-completion/completions/lx"},
       {"man", "lx man | man -l -   (or: lx man > lx.1)"},
