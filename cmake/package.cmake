@@ -23,8 +23,9 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libfmt-dev, libglm-dev, libpng-dev, nlohmann-json3-dev, libassimp-dev, \
 libembree-dev, libtbb-dev, libopenexr-dev, libglfw3-dev, libtinygltf-dev, libxxhash-dev, libstb-dev, libsquish-dev, \
 libepoxy-dev, libegl-dev, pkg-config, python3 (>= 3.11~), python3 (<< 3.12), python3-numpy")
-# Headless rendering loads Mesa's EGL and GL drivers at run time (dlopen),
+# Headless rendering loads Mesa's EGL and GL drivers at run time (dlopen), and
+# lx view's panels libGL (ImGui's OpenGL 3 backend has its own loader),
 # which dpkg-shlibdeps cannot see.
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libegl-mesa0, libgl1-mesa-dri")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libegl-mesa0, libgl1-mesa-dri, libgl1")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 include(CPack)
