@@ -118,6 +118,12 @@ class ViewCli : public ::testing::Test {
     for (char** e = environ; *e; ++e)
       if (std::string_view(*e).substr(0, 8) != "DISPLAY=" && std::string_view(*e).substr(0, 16) != "WAYLAND_DISPLAY=")
         env_store.push_back(*e);
+    // Under ASan (make test-asan), no leak check for the viewer process alone: Mesa's GLX stack leaks two
+    // 56-byte blocks and unloads itself before exit (glfwTerminate), so LeakSanitizer sees them allocated from
+    // "<unknown module>", which no suppression can name. Its other checks (ASan, UBSan) stay on here, and
+    // leak checks stay on for every other test, headless rendering included.
+    for (std::string& e : env_store)
+      if (e.rfind("ASAN_OPTIONS=", 0) == 0) e += ":detect_leaks=0";
     std::vector<char*> env;
     for (auto& e : env_store) env.push_back(e.data());
     env.push_back(nullptr);
