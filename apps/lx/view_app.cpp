@@ -6,9 +6,6 @@
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
 
 #include <algorithm>
 #include <chrono>
@@ -346,11 +343,6 @@ void run_view(const DataOptions& data, const CellOptions& cell, const RenderChoi
   // Read first: a bad script fails before any window opens.
   std::optional<Script> script;
   if (!script_path.empty()) script = read_script(script_path);
-#if defined(__GLIBC__)
-  // Software GL (llvmpipe) frees its per-frame scene at the heap's top each
-  // frame; keep that memory instead of trimming and faulting it in again.
-  mallopt(M_TOP_PAD, 64 << 20);
-#endif
   ViewApp app(load_world(data, ctx), choices, ctx);
   app.build = cell.build;
   app.load_cell(cell.cell);

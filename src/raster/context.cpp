@@ -4,6 +4,9 @@
 #include <epoxy/gl.h>
 
 #include <GLFW/glfw3.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include <algorithm>
 #include <cstring>
@@ -212,6 +215,12 @@ std::unique_ptr<Context> Context::headless(EglPlatform platform) {
 }
 
 std::unique_ptr<Context> Context::window(int width, int height, const std::string& title) {
+#if defined(__GLIBC__)
+  // A window draws frame after frame, and software GL (llvmpipe) frees its
+  // per-frame scene at the heap's top each time: keep that memory instead of
+  // trimming it and faulting it in again (every window, lx view's included).
+  mallopt(M_TOP_PAD, 64 << 20);
+#endif
   glfwSetErrorCallback(nullptr);
   if (!glfwInit()) {
     const char* msg = nullptr;

@@ -1,9 +1,6 @@
 #include "raster/window.h"
 
 #include <GLFW/glfw3.h>
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
 
 #include <algorithm>
 #include <cmath>
@@ -26,11 +23,6 @@ void on_scroll(GLFWwindow* w, double, double dy) { static_cast<Input*>(glfwGetWi
 
 void run_window(const scene::Scene& scene, scene::TextureDecoder decoder, RasterOptions options,
                 const std::string& title) {
-#if defined(__GLIBC__)
-  // Software GL (llvmpipe) frees its per-frame scene at the heap's top each
-  // frame; keep that memory instead of trimming and faulting it in again.
-  mallopt(M_TOP_PAD, 64 << 20);
-#endif
   auto context = Context::window(options.width, options.height, title);
   auto* win = static_cast<GLFWwindow*>(context->glfw_window());
   Renderer renderer(*context, scene, std::move(decoder));
