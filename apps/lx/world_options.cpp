@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
-#include "core/strings.h"
 
 namespace lx::cli {
 
