@@ -43,7 +43,18 @@ struct RasterOptions {
   float anisotropy = 8.0f;    // clamped to what the driver allows; 1 is off
   // Clear colour; by default the fog colour when fog is on, else black.
   std::optional<glm::vec3> background;
+
+  // What a viewer shows of a pick: instance `highlight_instance` (index into
+  // scene.instances, -1 none) outlined in kHighlightRgb over the frame, its
+  // whole silhouette whatever hides it; with debug_lights, light
+  // `highlight_light` (index into scene.lights, -1 none) drawn larger and
+  // ringed in that colour. `wireframe` draws every triangle as lines.
+  int highlight_instance = -1;
+  int highlight_light = -1;
+  bool wireframe = false;
 };
+
+inline constexpr uint8_t kHighlightRgb[3] = {255, 220, 0};
 
 struct RenderStats {
   double frame_ms = 0.0;     // last frame: drawing until glFinish returned
@@ -57,6 +68,7 @@ struct RenderStats {
   double programs_ms = 0.0;
   size_t frames = 0;
   size_t draw_calls = 0;     // last frame
+  size_t triangles = 0;      // last frame, over its draws (the highlight outline not counted)
   size_t instances_culled = 0;  // last frame, by the frustum
   size_t lights_uploaded = 0;   // last frame
   size_t light_loop_passes = 0; // last frame: sum over draws of the lights a fragment loops over (grid: the cells' mean)

@@ -78,7 +78,8 @@ Program& ProgramCache::get(const FeatureKey& key, size_t* built) {
           loc("u_mat_ambient"), loc("u_mat_diffuse"),   loc("u_mat_emissive"), loc("u_mat_alpha"),
           loc("u_alpha_ref"),   loc("u_ambient"),       loc("u_sun_color"),   loc("u_sun_dir"),
           loc("u_light_count"), loc("u_draw_light_count"), loc("u_dropped"), loc("u_cell_origin"), loc("u_cell_scale"), loc("u_cell_dims"), loc("u_cells"),
-          loc("u_fog_color"),   loc("u_fog_start"),     loc("u_fog_end"),     loc("u_debug_radius")};
+          loc("u_fog_color"),   loc("u_fog_start"),     loc("u_fog_end"),     loc("u_debug_radius"),
+          loc("u_highlight_light")};
   glUseProgram(id);
   for (int i = 0; i < kShaderSlots; ++i) {
     auto s = static_cast<ShaderSlot>(i);

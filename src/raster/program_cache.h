@@ -23,7 +23,7 @@ struct Program {
     GLint mat_ambient, mat_diffuse, mat_emissive, mat_alpha, alpha_ref;
     GLint ambient, sun_color, sun_dir, light_count, draw_light_count, dropped;
     GLint cell_origin, cell_scale, cell_dims, cells;
-    GLint fog_color, fog_start, fog_end, debug_radius;
+    GLint fog_color, fog_start, fog_end, debug_radius, highlight_light;
   } u{};
   uint64_t frame = ~0ull;  // the frame whose uniforms it holds
 };

@@ -55,6 +55,7 @@ Renderer::Impl::~Impl() {
   }
   glDeleteBuffers(1, &light_ubo);
   glDeleteBuffers(1, &draw_light_ubo);
+  if (outline_program) glDeleteProgram(outline_program);
 }
 
 void Renderer::Impl::sync_scene() {

@@ -36,6 +36,7 @@ struct FrameUniforms {
   glm::vec3 eye, view_forward, ambient, sun_color, sun_dir, fog_color;
   float fog_start, fog_end, debug_radius;
   int light_count;
+  int highlight_slot;  // the frame block's slot of options.highlight_light, -1 none
 };
 
 void set_frame_uniforms(Program& p, const FrameUniforms& f) {
@@ -50,6 +51,7 @@ void set_frame_uniforms(Program& p, const FrameUniforms& f) {
   glUniform1f(p.u.fog_end, f.fog_end);
   glUniform1f(p.u.debug_radius, f.debug_radius);
   glUniform1i(p.u.light_count, f.light_count);
+  glUniform1i(p.u.highlight_light, f.highlight_slot);
 }
 
 }  // namespace
@@ -105,6 +107,11 @@ void Renderer::Impl::draw(const scene::Camera& camera, const RasterOptions& o) {
   fu.fog_end = env.fog_end;
   fu.debug_radius = o.debug_radius;
   fu.light_count = int(block_lights);
+  fu.highlight_slot = -1;
+  if (o.highlight_light >= 0 && size_t(o.highlight_light) < slot_of_light.size()) {
+    int slot = slot_of_light[o.highlight_light];
+    if (slot >= 0 && size_t(slot) < block_lights) fu.highlight_slot = slot;
+  }
 
   // The draw list.
   items.clear();
@@ -182,6 +189,7 @@ void Renderer::Impl::draw(const scene::Camera& camera, const RasterOptions& o) {
   glBindBufferBase(GL_UNIFORM_BUFFER, kLightBlockBinding, light_ubo);
 
   stats.draw_calls = 0;
+  stats.triangles = 0;
   GLuint current = 0;
   for (const DrawItem& d : items) {
     const scene::Instance& inst = scene.instances[d.instance];
@@ -240,12 +248,14 @@ void Renderer::Impl::draw(const scene::Camera& camera, const RasterOptions& o) {
       glDisable(GL_CULL_FACE);
     else
       glEnable(GL_CULL_FACE);
-    glPolygonMode(GL_FRONT_AND_BACK, m.wireframe ? GL_LINE : GL_FILL);
+    glPolygonMode(GL_FRONT_AND_BACK, m.wireframe || o.wireframe ? GL_LINE : GL_FILL);
     const GpuMesh& g = meshes[inst.mesh];
     glBindVertexArray(g.vao);
     glDrawElements(GL_TRIANGLES, g.index_count, GL_UNSIGNED_INT, nullptr);
     ++stats.draw_calls;
+    stats.triangles += size_t(g.index_count / 3);
   }
+  if (o.highlight_instance >= 0) draw_outline(view_proj, o);
   glBindVertexArray(0);
   glUseProgram(0);
   glDisable(GL_BLEND);

@@ -97,6 +97,13 @@ struct Renderer::Impl {
   void prepare_instance(size_t index);
   void draw(const scene::Camera& camera, const RasterOptions& options);
 
+  // renderer_highlight.cpp: the outline of options.highlight_instance, over
+  // the frame bound for drawing (stencil: its silhouette; then the
+  // silhouette shifted a few pixels each way, drawn where it is not).
+  void draw_outline(const glm::mat4& view_proj, const RasterOptions& options);
+  GLuint outline_program = 0;  // made on first use
+  GLint outline_model = -1, outline_view_proj = -1, outline_offset = -1, outline_color = -1;
+
   // renderer_lights.cpp
   void pack_lights(const scene::Camera& camera, const RasterOptions& options);
   // Before the instance loop: the nearest-camera list, the clamped limit.

@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "raster/options.h"
+
 namespace lx::raster::pieces {
 
 namespace {
@@ -262,7 +264,12 @@ void light_glow(ShaderComposer& c, bool fog) {
 }
 
 void debug_lights(ShaderComposer& c, bool dropped, int capacity) {
-  c.fs_decl("uniform float u_debug_radius;\n");
+  c.fs_decl("uniform float u_debug_radius;\nuniform int u_highlight_light;\n");
+  // The highlighted light (a viewer's hovered row): its ball half as large again, the outer part of it a
+  // ring in the highlight colour.
+  c.define("HIGHLIGHT_RGB", "vec3(" + std::to_string(kHighlightRgb[0] / 255.0f) + ", " +
+                                std::to_string(kHighlightRgb[1] / 255.0f) + ", " +
+                                std::to_string(kHighlightRgb[2] / 255.0f) + ")");
   if (dropped) {
     c.define("DROPPED_VECTORS", std::to_string((capacity + 127) / 128));
     c.fs_decl(R"(uniform uvec4 u_dropped[DROPPED_VECTORS];
@@ -273,11 +280,12 @@ bool light_dropped(int i) { return (u_dropped[i >> 7][(i >> 5) & 3] & (1u << uin
   // is the ray's squared distance from the light. The nearest ball in front
   // of the surface wins.
   c.fs_decl(std::string(R"(vec3 debug_lights(vec3 surface, vec3 ray_origin, vec3 view_dir, float frag_dist) {
-  float R = u_debug_radius;
   float nearest = frag_dist;
   vec3 result = surface;
   for (int i = 0; i < u_light_count; ++i) {
     if (u_lights[i].extra.w != 0.0) continue;
+    bool highlighted = i == u_highlight_light;
+    float R = highlighted ? u_debug_radius * 1.5 : u_debug_radius;
     vec3 U = u_lights[i].position_inv_cut.xyz - ray_origin;
     float t = dot(U, view_dir);
     if (t <= 0.0 || t >= nearest) continue;
@@ -289,7 +297,7 @@ bool light_dropped(int i) { return (u_dropped[i >> 7][(i >> 5) & 3] & (1u << uin
     vec3 core = col;
     if (u_lights[i].extra.z != 0.0 && rr < 0.35) core = vec3(0.0);
 )") + (dropped ? "    if (light_dropped(i)) core = mod(gl_FragCoord.x + gl_FragCoord.y, 6.0) < 3.0 ? col : surface;\n" : "") +
-            R"(    result = rr > 0.8 ? vec3(1.0) - surface : core;
+            R"(    result = highlighted ? (rr > 0.6 ? HIGHLIGHT_RGB : core) : rr > 0.8 ? vec3(1.0) - surface : core;
   }
   return result;
 }
