@@ -24,7 +24,6 @@
 #include "raster/context.h"
 #include "raster/image_diff.h"
 #include "raster/renderer.h"
-#include "raster/window.h"
 #include "scene/camera.h"
 #include "scene/particles.h"
 #include "tes3/cell_builder.h"
@@ -157,8 +156,11 @@ void run_render(RenderArgs& a, Context& ctx) {
   if (!c.exr.empty() && c.renderer == "raster") throw Error("lx render: --exr needs --renderer trace or compare");
   if (c.no_clamp && c.renderer != "trace") throw Error("lx render: --no-clamp needs --renderer trace");
 
-  // A cell in a window is lx view's window; a model keeps the plain one (raster::run_window).
-  if (c.window && c.model.empty()) return run_view(a.data, a.cell, c, "", ctx);
+  // --window is lx view's window, for a cell or a model.
+  if (c.window) {
+    if (int status = run_view(a.data, a.cell, c, "", ctx)) ctx.status = status;
+    return;
+  }
 
   BuiltScene built = build_scene(a.data, a.cell, c.model, c.time, ctx, "lx render");
   LoadedWorld& lw = built.lw;
@@ -176,7 +178,7 @@ void run_render(RenderArgs& a, Context& ctx) {
   }
   if (!c.model.empty()) tes3::light_from_camera(s, cam);
   // Particles become quads facing this camera (both renderers draw them
-  // as ordinary geometry; the --window view keeps this orientation).
+  // as ordinary geometry).
   size_t particle_quads = scene::bake_particles(s, cam);
   raster::RasterOptions ro = raster_options(c);
   trace::TraceOptions to = trace_options(c);
@@ -202,11 +204,6 @@ void run_render(RenderArgs& a, Context& ctx) {
   if (framing.total) {
     report["view"]["objects"] = framing.objects;
     report["view"]["of"] = framing.total;
-  }
-
-  if (c.window) {
-    raster::run_window(s, tes3::texture_decoder(), ro, "lx: " + to_utf8(s.name, lw.encoding));
-    return;
   }
 
   std::string summary;

@@ -29,8 +29,10 @@ void add_view(CLI::App& app, Context& ctx) {
   add_render_options(cmd, a->choices);
   cmd->add_option("--script", a->script,
                   "Drive the window from a file, one command a line: cell, camera, set, resize, key, wait, "
-                  "screenshot, quit");
-  cmd->callback([&ctx, a] { run_view(a->data, a->cell, a->choices, a->script, ctx); });
+                  "trace, screenshot, quit");
+  cmd->callback([&ctx, a] {
+    if (int status = run_view(a->data, a->cell, a->choices, a->script, ctx)) ctx.status = status;
+  });
 }
 
 }  // namespace lx::cli

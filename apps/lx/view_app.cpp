@@ -19,9 +19,12 @@
 #include "core/error.h"
 #include "core/mapped_file.h"
 #include "formats/image/raster_writer.h"
+#include "lx/view_trace.h"
 #include "lx/world_options.h"
+#include "scene/camera.h"
 #include "scene/particles.h"
 #include "tes3/cell_builder.h"
+#include "tes3/model_view.h"
 #include "tes3/textures.h"
 
 namespace lx::cli {
@@ -59,26 +62,41 @@ std::string file_safe(std::string s) {
 ViewApp::ViewApp(LoadedWorld world, const RenderChoices& c, Context& context)
     : ctx(context), choices(c), lw(std::move(world)) {
   options = raster_options(c);
+  tracer = std::make_unique<ViewTracer>(c);  // a bad --shadows and the like fail before the window opens
   library = std::make_unique<tes3::ModelLibrary>(*lw.vfs);
-  for (const tes3::MergedCell* mc : lw.world->cells()) {
-    cells.push_back(to_utf8(mc->label(), lw.encoding));
-    cell_args.push_back(mc->interior() ? to_utf8(mc->header.name, lw.encoding)
-                                       : fmt::format("{},{}", mc->header.grid_x, mc->header.grid_y));
-  }
+  // A model on its own (--model) has a VFS and no world: the Cells panel is empty.
+  if (lw.world)
+    for (const tes3::MergedCell* mc : lw.world->cells()) {
+      cells.push_back(to_utf8(mc->label(), lw.encoding));
+      cell_args.push_back(mc->interior() ? to_utf8(mc->header.name, lw.encoding)
+                                         : fmt::format("{},{}", mc->header.grid_x, mc->header.grid_y));
+    }
   gl = raster::Context::window(c.width, c.height, "lx view");
 }
 
 ViewApp::~ViewApp() {
+  tracer.reset();    // joins its worker; its GL objects go while the context is still there
   renderer.reset();  // its GL objects go while the context is still there
 }
 
 void ViewApp::load_cell(const std::string& cell) {
+  if (!lw.world) throw Error("a model is shown on its own: there are no cells to load");
   renderer.reset();
   tes3::BuildReport report;
   tes3::BuildOptions bo = build;
   bo.time = choices.time;
   scene = tes3::build_cell(*lw.world, *lw.vfs, *library, engine::cell_spec_of(cell, lw), bo, report);
   report_missing(report, ctx);
+  show_scene(false);
+}
+
+void ViewApp::load_model(scene::Scene model_scene) {
+  renderer.reset();
+  scene = std::move(model_scene);
+  show_scene(true);
+}
+
+void ViewApp::show_scene(bool model) {
   apply_scene_choices(scene, choices);
   int fw = 0, fh = 0;
   glfwGetFramebufferSize(static_cast<GLFWwindow*>(gl->glfw_window()), &fw, &fh);
@@ -86,14 +104,21 @@ void ViewApp::load_cell(const std::string& cell) {
   rc.width = std::max(fw, 1), rc.height = std::max(fh, 1);
   // --camera/--look-at hold for the first cell only; others are framed.
   if (loaded_once) rc.camera.clear(), rc.look_at.clear();
-  cam = choose_camera(scene, rc);
+  // A model is framed and lit as lx render --model shows it: from the front, lit from the camera.
+  if (model && rc.camera.empty() && rc.look_at.empty())
+    cam = scene::frame_object(scene, float(rc.width) / float(rc.height), rc.fov.value_or(45.0f));
+  else
+    cam = choose_camera(scene, rc);
+  if (model) tes3::light_from_camera(scene, cam);
   // Particles face the camera the cell opened with (as lx render --window did).
   scene::bake_particles(scene, cam);
   all_lights = scene.lights;
   light_on.assign(all_lights.size(), 1);
+  picked = highlight_light = -1;  // indices into the scene that was
   cell_label = to_utf8(scene.name, lw.encoding);
   renderer = std::make_unique<raster::Renderer>(*gl, scene, tes3::texture_decoder());
   for (const std::string& w : renderer->warnings()) ctx.warn("raster: " + w);
+  tracer->scene_changed();  // traced from a copy of this scene, made when next traced
   glfwSetWindowTitle(static_cast<GLFWwindow*>(gl->glfw_window()), ("lx view: " + cell_label).c_str());
   loaded_once = true;
 }
@@ -127,6 +152,14 @@ void ViewApp::set_option(const std::string& name, const std::string& v) {
     options.glow = on_off(name, v);
   } else if (name == "debug-lights") {
     options.debug_lights = on_off(name, v);
+  } else if (name == "wireframe") {
+    options.wireframe = on_off(name, v);
+  } else if (name == "highlight-light") {
+    // N as the Lights panel counts, from 0; -1 none.
+    int i = int(number(name, v, -1, 1e9));
+    if (i >= int(all_lights.size()))
+      throw Error(fmt::format("set {}: the cell has {} lights", name, all_lights.size()));
+    highlight_light = i;
   } else if (name == "panels") {
     panels = on_off(name, v);
   } else if (name.rfind("light.", 0) == 0 || name == "lights") {
@@ -143,9 +176,12 @@ void ViewApp::set_option(const std::string& name, const std::string& v) {
   } else if (name == "camera-mode") {
     if (v != "fly" && v != "orbit") throw Error(fmt::format("set camera-mode: '{}' is not fly or orbit", v));
     orbit = v == "orbit";
+  } else if (tracer->set_option(name, v)) {
+    // view, trace-spp: the tracer's own (view_trace.h)
   } else {
     throw Error(fmt::format("set: unknown option '{}' (light-mode, max-lights, attenuation, fog, msaa, glow, "
-                            "debug-lights, debug-radius, anisotropy, panels, camera-mode, light.N, lights)",
+                            "debug-lights, debug-radius, anisotropy, wireframe, highlight-light, panels, "
+                            "camera-mode, light.N, lights, view, trace-spp)",
                             name));
   }
 }
@@ -157,6 +193,9 @@ bool ViewApp::press(const std::string& key) {
   else if (key == "F4") options.attenuation = scene::Attenuation((int(options.attenuation) + 1) % 3);
   else if (key == "F5") options.msaa = options.msaa > 1 ? 1 : std::max(choices.msaa, 4);
   else if (key == "F10") panels = !panels;
+  else if (key == "F") frame_picked();
+  else if (key == "T") tracer->toggle();
+  else if (key == "Y") tracer->cycle_view();
   else if (key == "F12")
     pending_screenshot = fmt::format("lx-view-{}-{}.png", file_safe(cell_label), std::time(nullptr));
   else if (key == "ESCAPE") quit = true;
@@ -206,8 +245,20 @@ int ViewApp::run(const Script* script) {
     return edge;
   };
   std::string script_shot;
+  // `state`'s frame_ms: the whole frame (events, input, panels, drawing, swap) on a steady clock, less what
+  // only a script or a cell load does (its commands, screenshots), averaged since the last `state`.
+  using Clock = std::chrono::steady_clock;
+  auto ms_since = [](Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  };
+  double frame_ms_sum = 0.0;
+  size_t frames_timed = 0;
+  // A left press in the view let go within 3 pixels of where it went down is a click (a pick); beyond, a drag.
+  bool left_before = false, press_in_view = false, dragging = false;
+  double press_x = 0, press_y = 0;
 
   while (!quit && !glfwWindowShouldClose(win)) {
+    Clock::time_point frame_start = Clock::now();
     glfwPollEvents();
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(win, &fw, &fh);
@@ -219,7 +270,9 @@ int ViewApp::run(const Script* script) {
       if (fw == int(std::lround(resize_w * sx)) && fh == int(std::lround(resize_h * sy))) resize_w = 0;
       else if (++resize_frames > 300) throw Error(fmt::format("{}: the window stayed {}x{}", script->file, fw, fh));
     }
-    while (script && !resize_w && wait == 0 && script_shot.empty() && next < script->lines.size() && !quit) {
+    Clock::time_point script_start = Clock::now();
+    while (script && !resize_w && wait == 0 && script_shot.empty() && !tracer->script_waiting() &&
+           next < script->lines.size() && !quit) {
       const ScriptLine& l = script->lines[next++];
       const auto& a = l.args;
       try {
@@ -240,11 +293,18 @@ int ViewApp::run(const Script* script) {
           for (char& ch : k) ch = char(std::toupper(static_cast<unsigned char>(ch)));
           if (k == "ESC") k = "ESCAPE";
           if (!press(k))
-            throw Error(fmt::format("key '{}': not one the viewer handles (F1-F5, F10, F12, Escape)", a[0]));
+            throw Error(fmt::format("key '{}': not one the viewer handles (F1-F5, F, T, Y, F10, F12, Escape)", a[0]));
         } else if (l.command == "wait") {
           wait = int(number("wait", a[0], 0, 1e6));
         } else if (l.command == "screenshot") {
           script_shot = a[0];
+        } else if (l.command == "click") {
+          click(number("click", a[0], -1e6, 1e6), number("click", a[1], -1e6, 1e6));
+        } else if (l.command == "state") {
+          write_state(a[0], frames_timed ? frame_ms_sum / double(frames_timed) : 0.0, frames_timed);
+          frame_ms_sum = 0.0, frames_timed = 0;
+        } else if (l.command == "trace") {
+          tracer->script_trace(int(number("trace", a[0], 1, 65536)), script->where(l));
         } else if (l.command == "quit") {
           quit = true;
         }
@@ -257,6 +317,7 @@ int ViewApp::run(const Script* script) {
       has_pending_cell = false;
       load_cell(pending_cell);
     }
+    double unframed_ms = ms_since(script_start);
 
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
@@ -273,6 +334,11 @@ int ViewApp::run(const Script* script) {
     float dist = std::max(glm::length(offset), 1.0f);
     glm::vec3 fwd = -offset / dist;
     glm::vec3 right = glm::normalize(glm::cross(fwd, up));
+    bool left_now = glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    if (left_now && !left_before) press_x = x, press_y = y, press_in_view = !io.WantCaptureMouse, dragging = false;
+    if (left_now && std::hypot(x - press_x, y - press_y) > 3.0) dragging = true;
+    if (!left_now && left_before && press_in_view && !dragging) click(x, y);
+    left_before = left_now;
     if (!io.WantCaptureMouse) {
       bool left = glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
       bool rightb = glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
@@ -286,7 +352,23 @@ int ViewApp::run(const Script* script) {
             o * std::cos(pitch) + glm::cross(r, o) * std::sin(pitch) + r * glm::dot(r, o) * (1 - std::cos(pitch));
         return std::abs(glm::dot(glm::normalize(p), up)) < 0.99f ? p : o;
       };
-      if (left) cam.position = cam.target + turn(offset, -dx * 0.005f, -dy * 0.005f);
+      if (left && dragging && press_in_view) {
+        // The same turn applied to eye and target about a pivot: the target (as turn() does to the eye
+        // alone), or in orbit mode the picked point, which then stays where it is on the screen.
+        glm::vec3 pivot = orbit && picked >= 0 ? picked_point : cam.target;
+        auto rot = [](glm::vec3 v, glm::vec3 k, float a) {
+          return v * std::cos(a) + glm::cross(k, v) * std::sin(a) + k * glm::dot(k, v) * (1 - std::cos(a));
+        };
+        float yaw = -dx * 0.005f, pitch = -dy * 0.005f;
+        glm::vec3 f = rot(fwd, up, yaw);
+        glm::vec3 r = glm::normalize(glm::cross(f, up));
+        bool tilt = std::abs(glm::dot(glm::normalize(rot(f, r, pitch)), up)) < 0.99f;
+        auto about = [&](glm::vec3 p) {
+          glm::vec3 v = rot(p - pivot, up, yaw);
+          return pivot + (tilt ? rot(v, r, pitch) : v);
+        };
+        cam.position = about(cam.position), cam.target = about(cam.target);
+      }
       if (rightb && !orbit) cam.target = cam.position + turn(-offset, -dx * 0.003f, dy * 0.003f);
       if ((rightb && orbit) || middle) {
         glm::vec3 cam_up = glm::cross(right, fwd);
@@ -312,22 +394,35 @@ int ViewApp::run(const Script* script) {
       static const std::pair<int, const char*> keys[] = {{GLFW_KEY_F1, "F1"},   {GLFW_KEY_F2, "F2"},
                                                           {GLFW_KEY_F3, "F3"},   {GLFW_KEY_F4, "F4"},
                                                           {GLFW_KEY_F5, "F5"},   {GLFW_KEY_F10, "F10"},
-                                                          {GLFW_KEY_F12, "F12"}, {GLFW_KEY_ESCAPE, "ESCAPE"}};
+                                                          {GLFW_KEY_F12, "F12"}, {GLFW_KEY_ESCAPE, "ESCAPE"},
+                                                          {GLFW_KEY_F, "F"},     {GLFW_KEY_T, "T"},
+                                                          {GLFW_KEY_Y, "Y"}};
       for (const auto& [k, name] : keys)
         if (pressed(k)) press(name);
     }
 
+    // The trace: started again if the view changed, its newest pass taken; it paces the frame while it runs.
+    unframed_ms += tracer->update(*this, fw, fh);
+    hovered_light = -1;  // the Lights panel sets it again while a row is under the mouse
     if (panels) draw_panels(*this);
     ImGui::Render();
     if (fw > 0 && fh > 0 && renderer) {
       options.width = fw, options.height = fh;
-      renderer->draw(cam, options);
-      renderer->present(fw, fh);
+      apply_highlight();
+      if (tracer->wants_raster()) {  // not under a trace that covers the view
+        renderer->draw(cam, options);
+        renderer->present(fw, fh);
+      }
+      tracer->draw(*this, fw, fh);
       glViewport(0, 0, fw, fh);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      Clock::time_point shots = Clock::now();
       if (!script_shot.empty()) screenshot(script_shot), script_shot.clear();
       if (!pending_screenshot.empty()) screenshot(pending_screenshot), pending_screenshot.clear();
+      unframed_ms += ms_since(shots);
       glfwSwapBuffers(win);
+      frame_ms_sum += ms_since(frame_start) - unframed_ms;
+      ++frames_timed;
     }
     if (wait > 0) --wait;
   }
@@ -337,16 +432,23 @@ int ViewApp::run(const Script* script) {
   return 0;
 }
 
-void run_view(const DataOptions& data, const CellOptions& cell, const RenderChoices& choices,
-              const std::string& script_path, Context& ctx) {
+int run_view(const DataOptions& data, const CellOptions& cell, const RenderChoices& choices,
+             const std::string& script_path, Context& ctx) {
   if (choices.renderer != "raster") throw Error("lx view: the window shows the rasterizer only");
   // Read first: a bad script fails before any window opens.
   std::optional<Script> script;
   if (!script_path.empty()) script = read_script(script_path);
+  if (!choices.model.empty()) {
+    BuiltScene b = build_scene(data, cell, choices.model, choices.time, ctx, "lx view");
+    ViewApp app(std::move(b.lw), choices, ctx);
+    app.library = std::move(b.library);
+    app.load_model(std::move(b.scene));
+    return app.run(script ? &*script : nullptr);
+  }
   ViewApp app(load_world(data, ctx), choices, ctx);
   app.build = cell.build;
   app.load_cell(cell.cell);
-  app.run(script ? &*script : nullptr);
+  return app.run(script ? &*script : nullptr);
 }
 
 }  // namespace lx::cli

@@ -4,11 +4,18 @@
 // be hidden, which makes a screenshot the same picture lx render writes.
 // This file holds the state the panels (view_panels.cpp) and the script
 // (view_script.h) act on; view_app.cpp runs the loop.
+//
+// The ray tracer in the window (view_trace.h): T starts and stops it (the
+// trace over the whole view, refining a sample per pixel a pass), Y cycles
+// the view raster, trace, split (raster | trace | difference in thirds); the
+// Render panel's Trace section does the same and sets the spp cap.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "lx/render_options.h"
 #include "lx/view_script.h"
@@ -21,6 +28,8 @@
 
 namespace lx::cli {
 
+class ViewTracer;
+
 struct ViewApp {
   ViewApp(LoadedWorld world, const RenderChoices& choices, Context& ctx);
   ~ViewApp();
@@ -28,13 +37,17 @@ struct ViewApp {
   // Builds `cell` (UTF-8, "" for the sample hall), frames it as --view auto
   // does (or with --camera/--look-at the first time) and makes a renderer for it.
   void load_cell(const std::string& cell);
+  // One model instead of a cell (--model), built by the caller with the
+  // library it now owns; framed from the front and lit from the camera as
+  // lx render --model shows it.
+  void load_model(scene::Scene model_scene);
   // Runs until the window closes, `quit` or Esc; returns the exit status.
   int run(const Script* script);
 
   // Lights switched off in the Lights panel are left out of scene.lights.
   void apply_lights();
   void screenshot(const std::string& path);
-  // F1..F5, F12, Escape: what the keys do, shared by the keyboard and `key`.
+  // F1..F5, F, T, Y, F12, Escape: what the keys do, shared by the keyboard and `key`.
   bool press(const std::string& key);
   // light-mode, max-lights, ...: `set` in a script; throws lx::Error for a bad name or value.
   void set_option(const std::string& name, const std::string& value);
@@ -46,6 +59,7 @@ struct ViewApp {
   std::unique_ptr<tes3::ModelLibrary> library;
   std::unique_ptr<raster::Context> gl;
   std::unique_ptr<raster::Renderer> renderer;
+  std::unique_ptr<ViewTracer> tracer;  // made with the app (checks the trace options); traces when asked
   scene::Scene scene;
   std::string cell_label;                   // UTF-8
   std::vector<std::string> cells;           // every cell of the load order, UTF-8 labels
@@ -62,12 +76,45 @@ struct ViewApp {
   float fly_speed = 400.0f;        // world units per second; the wheel scales it in fly mode
   bool orbit = false;  // right drag pans and the wheel dollies; in fly mode they look and set the speed
   bool loaded_once = false;
+
+  // Picking (view_object.cpp). A left click without a drag, or `click`, picks what is under the cursor; the
+  // Object panel and `state` describe it, the frame outlines it, F frames it, orbit mode turns about it.
+  int picked = -1;  // index into scene.instances, -1 none
+  glm::vec3 picked_point{0.0f};
+  // The window pixel (x, y) (window coordinates, as GLFW's cursor and `click` give them) picked through its
+  // centre; true when something was hit. Clears the pick on a miss.
+  bool click(double x, double y);
+  void frame_picked();
+  // The lights the picked instance's draw got, in slot order, and those that reach its bounds but the slot
+  // limit left out: scene::select_lights over its world bounds, as the rasterizer calls it for the draw.
+  // Indices into all_lights. All mode: every light that reaches it, nothing dropped.
+  struct PickedLights {
+    std::vector<int> got, dropped;
+    std::vector<char> got_reaches;  // per `got`: whether it reaches the bounds (nearest-camera slots need not)
+  };
+  PickedLights picked_lights() const;
+  nlohmann::json state_json(double frame_ms, size_t frames) const;  // what `state` writes
+  // `state PATH`: state_json as a file; frame_ms the mean of the `frames` frames drawn since the last one.
+  void write_state(const std::string& path, double frame_ms, size_t frames) const;
+  int highlight_light = -1;  // index into all_lights (`set highlight-light`), -1 none
+  int hovered_light = -1;    // the Lights panel's row under the mouse this frame; wins over highlight_light
+  // options.highlight_instance and highlight_light from the pick and the lights, before each frame is drawn.
+  void apply_highlight();
+
+ private:
+  // After load_cell or load_model: the camera, particles, lights and a renderer for `scene`.
+  void show_scene(bool model);
 };
 
-// The Cells, Render and Lights panels (ImGui calls between NewFrame and Render).
+// The Cells, Render, Lights and Object panels (ImGui calls between NewFrame and Render).
 void draw_panels(ViewApp& app);
+// "flicker", "pulse slow", "negative", ...: what a light's flags say, for the Lights panel and `state`.
+std::vector<std::string> light_flag_names(const scene::LightFlags& f);
+// "base", "dark", "detail", ...: a material's texture slot (scene::TextureSlot's order).
+const char* texture_slot_name(size_t slot);
 
-void run_view(const DataOptions& data, const CellOptions& cell, const RenderChoices& choices,
-              const std::string& script_path, Context& ctx);
+// Returns the exit status ViewApp::run gives (0; failures throw).
+int run_view(const DataOptions& data, const CellOptions& cell, const RenderChoices& choices,
+             const std::string& script_path, Context& ctx);
 
 }  // namespace lx::cli

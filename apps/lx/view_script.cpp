@@ -24,7 +24,8 @@ std::string Script::where(const ScriptLine& l) const { return fmt::format("{}:{}
 Script parse_script(const std::string& text, const std::string& file) {
   // Argument counts; cell takes the rest of the line, since interior names have spaces.
   static const std::map<std::string, int> arity = {{"cell", -1},   {"camera", 2}, {"set", 2},        {"resize", 2},
-                                                   {"key", 1},     {"wait", 1},   {"screenshot", 1}, {"quit", 0}};
+                                                   {"key", 1},     {"wait", 1},   {"screenshot", 1}, {"quit", 0},
+                                                   {"click", 2},   {"state", 1},  {"trace", 1}};
   Script s;
   s.file = file;
   std::istringstream in(text);

@@ -6,10 +6,26 @@
 //   camera X,Y,Z LX,LY,LZ      eye and look-at point (as lx render --camera/--look-at)
 //   set OPTION VALUE           light-mode, max-lights, attenuation, fog, msaa, glow, debug-lights,
 //                              debug-radius, anisotropy, panels (on|off), camera-mode (fly|orbit),
-//                              light.N (on|off; N as the Lights panel counts, from 0), lights (all of them)
+//                              light.N (on|off; N as the Lights panel counts, from 0), lights (all of them),
+//                              wireframe (on|off), highlight-light (N as light.N, -1 none: its debug ball ringed),
+//                              view (raster|trace|split: the trace over the view, or raster | trace | difference
+//                              in thirds; trace and split start the trace), trace-spp (the trace's cap, 1024)
 //   resize W H                 the window's size (waits until the framebuffer follows)
-//   key NAME                   one key press as the viewer handles it (F1..F5, F12, ESCAPE)
+//   key NAME                   one key press as the viewer handles it (F1..F5, F (frame the pick), T (trace on
+//                              or off), Y (view raster, trace, split), F10, F12, ESCAPE)
+//   click X Y                  a left click on window pixel (X, Y) (from the top left; picked through the pixel's
+//                              centre): picks what is under it, or nothing over the sky
+//   state PATH                 what the panels show, as JSON: cell, camera, options, the pick (instance, source,
+//                              object name and tags, textures, placeholder, bounds, the lights its draw got and
+//                              those the slot limit dropped), the lights with their flags, counts, and frame_ms:
+//                              the mean wall time of the frames drawn since the last state (or the start), each
+//                              from its events to its swap, less script work (commands, screenshots, cell loads)
+//                              and the trace's pacing; trace: running, samples, spp_cap, mrays_per_s, view, phase
 //   wait FRAMES                draw this many frames
+//   trace PASSES               trace the view (switching to the trace view from raster) until the window shows
+//                              PASSES samples per pixel, and hold it there: the picture lx render --renderer trace
+//                              --spp PASSES makes of the view (a camera move traces it to PASSES again; T or
+//                              set trace-spp go on to the cap); fails with the line after 300 s
 //   screenshot PATH            the window's framebuffer as PNG (panels included when shown)
 //   quit
 // Blank lines and lines starting with # are skipped.
