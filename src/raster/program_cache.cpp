@@ -4,31 +4,9 @@
 #include <vector>
 
 #include "core/error.h"
+#include "raster/gl_program.h"
 
 namespace lx::raster {
-
-namespace {
-
-GLuint compile(GLenum type, const std::string& source, const FeatureKey& key) {
-  GLuint s = glCreateShader(type);
-  const char* text = source.c_str();
-  glShaderSource(s, 1, &text, nullptr);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    GLint n = 0;
-    glGetShaderiv(s, GL_INFO_LOG_LENGTH, &n);
-    std::string log(static_cast<size_t>(n > 0 ? n : 1), '\0');
-    glGetShaderInfoLog(s, n, nullptr, log.data());
-    glDeleteShader(s);
-    throw Error(std::string(type == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader for [" + key.describe() +
-                "] does not compile: " + log + "\n" + source);
-  }
-  return s;
-}
-
-}  // namespace
 
 ProgramCache::~ProgramCache() {
   for (auto& [bits, p] : programs_) glDeleteProgram(p->id);
@@ -45,30 +23,7 @@ Program& ProgramCache::get(const FeatureKey& key, size_t* built) {
     ~AddTime() { to += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); }
   } add{build_ms_, t0};
   ShaderSource src = compose_shader(key, limits_);
-  GLuint vs = compile(GL_VERTEX_SHADER, src.vertex, key);
-  GLuint fs = 0;
-  try {
-    fs = compile(GL_FRAGMENT_SHADER, src.fragment, key);
-  } catch (...) {
-    glDeleteShader(vs);
-    throw;
-  }
-  GLuint id = glCreateProgram();
-  glAttachShader(id, vs);
-  glAttachShader(id, fs);
-  glLinkProgram(id);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(id, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    GLint n = 0;
-    glGetProgramiv(id, GL_INFO_LOG_LENGTH, &n);
-    std::string log(static_cast<size_t>(n > 0 ? n : 1), '\0');
-    glGetProgramInfoLog(id, n, nullptr, log.data());
-    glDeleteProgram(id);
-    throw Error("program for [" + key.describe() + "] does not link: " + log);
-  }
+  GLuint id = link_program(src.vertex, src.fragment, "program for [" + key.describe() + "]", true);
 
   auto p = std::make_unique<Program>();
   p->id = id;

@@ -6,29 +6,12 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-#include "core/error.h"
+#include "raster/gl_program.h"
 #include "raster/renderer_impl.h"
 
 namespace lx::raster {
 
 namespace {
-
-GLuint compile(GLenum type, const char* source) {
-  GLuint s = glCreateShader(type);
-  glShaderSource(s, 1, &source, nullptr);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    GLint n = 0;
-    glGetShaderiv(s, GL_INFO_LOG_LENGTH, &n);
-    std::string log(size_t(n > 0 ? n : 1), '\0');
-    glGetShaderInfoLog(s, n, nullptr, log.data());
-    glDeleteShader(s);
-    throw Error("the outline shader does not compile: " + log);
-  }
-  return s;
-}
 
 // The silhouette moved by u_offset (NDC units, times w so that it is a fixed
 // shift on the screen), in one solid colour.
@@ -56,25 +39,7 @@ void Renderer::Impl::draw_outline(const glm::mat4& view_proj, const RasterOption
   const scene::Instance& inst = scene.instances[index];
   const GpuMesh& g = meshes[inst.mesh];
   if (!outline_program) {
-    GLuint vs = compile(GL_VERTEX_SHADER, kVertex), fs = 0;
-    try {
-      fs = compile(GL_FRAGMENT_SHADER, kFragment);
-    } catch (...) {
-      glDeleteShader(vs);
-      throw;
-    }
-    GLuint id = glCreateProgram();
-    glAttachShader(id, vs);
-    glAttachShader(id, fs);
-    glLinkProgram(id);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    GLint ok = 0;
-    glGetProgramiv(id, GL_LINK_STATUS, &ok);
-    if (!ok) {
-      glDeleteProgram(id);
-      throw Error("the outline program does not link");
-    }
+    GLuint id = link_program(kVertex, kFragment, "the outline");
     outline_program = id;
     outline_model = glGetUniformLocation(id, "u_model");
     outline_view_proj = glGetUniformLocation(id, "u_view_proj");
