@@ -251,8 +251,14 @@ scene::Scene build_cell(const World& world, const vfs::Vfs& vfs, ModelLibrary& l
   }
   report.cell = scene.name;
 
+  size_t total = 0, done = 0;
+  for (const MergedCell* c : cells) total += c->refs.size();
+  if (options.progress) options.progress(0, total);
   for (const MergedCell* c : cells)
-    for (const auto& [key, ref] : c->refs) b.add_ref(ref, c->label());
+    for (const auto& [key, ref] : c->refs) {
+      b.add_ref(ref, c->label());
+      if (options.progress) options.progress(++done, total);
+    }
 
   if (spec.grid) {
     for (int y = ground.y0; y <= ground.y1; ++y)

@@ -6,6 +6,7 @@
 // with how many references use it, and drawn as a placeholder box.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -46,6 +47,11 @@ struct BuildOptions {
   float default_light_size = 8.0f;
   // Seconds since the cell loaded: the moment its particle systems show.
   float time = 0.0f;
+  // Called on the building thread as references are placed (or skipped): (0, total) before the first, then
+  // after each one, the last call (total, total); total is every reference of the cells built. Terrain and
+  // water follow the last call. For a progress bar (lx view builds on a worker): keep it cheap. It may throw
+  // to abandon the build, which then leaves the ModelLibrary as consistent as a finished one.
+  std::function<void(size_t done, size_t total)> progress;
 };
 
 struct MissingModel {
