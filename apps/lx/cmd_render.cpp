@@ -152,7 +152,6 @@ std::vector<uint8_t> side_by_side(const raster::Image& a, const raster::Image& b
 void run_render(RenderArgs& a, Context& ctx) {
   const RenderChoices& c = a.choices;
   if (c.out.empty() && !c.window) throw Error("lx render: --out FILE.png is required (or --window)");
-  if (c.window && c.renderer != "raster") throw Error("lx render: --window shows the rasterizer only");
   if (!c.exr.empty() && c.renderer == "raster") throw Error("lx render: --exr needs --renderer trace or compare");
   if (c.no_clamp && c.renderer != "trace") throw Error("lx render: --no-clamp needs --renderer trace");
 
@@ -257,7 +256,10 @@ void add_render(CLI::App& app, Context& ctx) {
   add_cell_options(cmd, a->cell, true);
   add_render_options(cmd, a->choices);
   cmd->add_flag("--json", a->json, "Machine-readable summary (timings, rays, the camera used)");
-  cmd->callback([&ctx, a] { run_render(*a, ctx); });
+  cmd->callback([&ctx, a, cmd] {
+    a->choices.spp_given = cmd->count("--spp") > 0;  // --window: the trace's cap, as lx view takes it
+    run_render(*a, ctx);
+  });
 }
 
 }  // namespace lx::cli

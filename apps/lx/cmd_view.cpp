@@ -30,7 +30,8 @@ void add_view(CLI::App& app, Context& ctx) {
   cmd->add_option("--script", a->script,
                   "Drive the window from a file, one command a line: cell, camera, set, resize, key, wait, "
                   "trace, screenshot, quit");
-  cmd->callback([&ctx, a] {
+  cmd->callback([&ctx, a, cmd] {
+    a->choices.spp_given = cmd->count("--spp") > 0;  // the trace's cap when given, else 1024 (view_trace.cpp)
     if (int status = run_view(a->data, a->cell, a->choices, a->script, ctx)) ctx.status = status;
   });
 }

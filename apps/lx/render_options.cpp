@@ -14,7 +14,7 @@ void add_render_options(CLI::App* cmd, RenderChoices& c, bool one_image) {
   cmd->add_option("--renderer", c.renderer, "raster (OpenGL), trace (CPU ray tracer) or compare (both and their difference)")
       ->check(CLI::IsMember({"raster", "trace", "compare"}));
   if (one_image) cmd->add_option("-o,--out", c.out, "Output PNG");
-  if (one_image) cmd->add_flag("--window", c.window, "Open an interactive window instead (rasterizer; needs a display)");
+  if (one_image) cmd->add_flag("--window", c.window, "Open an interactive window instead (lx view's: --renderer trace or compare opens its trace or split view; needs a display)");
   cmd->add_option("--width", c.width, "Image width")->check(CLI::Range(1, 16384));
   cmd->add_option("--height", c.height, "Image height")->check(CLI::Range(1, 16384));
   if (one_image) cmd->add_option("--camera", c.camera, "Eye position X,Y,Z (world units; needs --look-at)");

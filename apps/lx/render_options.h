@@ -47,6 +47,7 @@ struct RenderChoices {
   std::string light_sampling = "cone";
   std::string sequence = "sobol";
   int spp = 4;
+  bool spp_given = false;  // --spp was on the command line (set after parsing): it caps lx view's trace
   int light_samples = 32;
   int bounces = 0;
   uint64_t seed = 0;

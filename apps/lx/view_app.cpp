@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 
@@ -51,6 +52,9 @@ double number(const std::string& name, const std::string& v, double lo, double h
   return d;
 }
 
+// Thrown by a load's progress callback when the window closes under it: build_cell stops between references.
+struct LoadCancelled {};
+
 std::string file_safe(std::string s) {
   for (char& c : s)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '_';
@@ -72,22 +76,84 @@ ViewApp::ViewApp(LoadedWorld world, const RenderChoices& c, Context& context)
                                          : fmt::format("{},{}", mc->header.grid_x, mc->header.grid_y));
     }
   gl = raster::Context::window(c.width, c.height, "lx view");
+  if (const char* d = std::getenv("LX_VIEW_LOAD_DELAY_MS")) load_delay_ms = std::clamp(std::atoi(d), 0, 10000);
 }
 
 ViewApp::~ViewApp() {
+  if (loading) {  // its worker reads lw and library: stopped (at the next reference) and joined before they go
+    loading->cancel = true;
+    if (loading->thread.joinable()) loading->thread.join();
+  }
   tracer.reset();    // joins its worker; its GL objects go while the context is still there
   renderer.reset();  // its GL objects go while the context is still there
 }
 
 void ViewApp::load_cell(const std::string& cell) {
+  begin_load(cell, "", 0);
+  loading->thread.join();
+  if (!loading->error.empty()) {
+    std::string e = std::move(loading->error);
+    loading.reset();
+    throw Error(e);
+  }
+  finish_load();
+}
+
+void ViewApp::start_load(const std::string& cell, const std::string& where) { begin_load(cell, where, load_delay_ms); }
+
+void ViewApp::begin_load(const std::string& cell, const std::string& where, int delay_ms) {
   if (!lw.world) throw Error("a model is shown on its own: there are no cells to load");
-  renderer.reset();
-  tes3::BuildReport report;
+  if (loading) throw Error("a cell is loading already");  // the loop starts one only when none runs
+  tes3::CellSpec spec = engine::cell_spec_of(cell, lw);
+  auto l = std::make_unique<CellLoad>();
+  l->cell = cell, l->where = where, l->start = std::chrono::steady_clock::now();
+  CellLoad* raw = l.get();
   tes3::BuildOptions bo = build;
   bo.time = choices.time;
-  scene = tes3::build_cell(*lw.world, *lw.vfs, *library, engine::cell_spec_of(cell, lw), bo, report);
-  report_missing(report, ctx);
+  bo.progress = [raw, delay_ms](size_t done, size_t total) {
+    if (raw->cancel.load(std::memory_order_relaxed)) throw LoadCancelled{};
+    raw->total.store(total, std::memory_order_relaxed);
+    raw->done.store(done, std::memory_order_relaxed);
+    if (delay_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+  };
+  // The worker gets the world, the VFS and the library by reference (the app keeps them, and nothing on the
+  // UI thread reads the first or the last while it runs) and writes only into *raw.
+  const tes3::World& world = *lw.world;
+  const vfs::Vfs& vfs = *lw.vfs;
+  tes3::ModelLibrary& models = *library;
+  l->thread = std::thread([raw, &world, &vfs, &models, spec, bo] {
+    try {
+      raw->scene = tes3::build_cell(world, vfs, models, spec, bo, raw->report);
+    } catch (const LoadCancelled&) {
+      raw->error = "cancelled";
+    } catch (const std::exception& e) {
+      raw->error = e.what();
+    }
+    raw->finished.store(true, std::memory_order_release);
+  });
+  loading = std::move(l);
+}
+
+bool ViewApp::finish_load() {
+  if (!loading || !loading->finished.load(std::memory_order_acquire)) return false;
+  if (loading->thread.joinable()) loading->thread.join();
+  std::unique_ptr<CellLoad> l = std::move(loading);
+  last_load.cell = l->cell, last_load.error = l->error;
+  last_load.done = l->done, last_load.total = l->total, last_load.frames = l->frames;
+  last_load.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - l->start).count();
+  if (!l->error.empty()) {
+    // The old cell stays. A script stops at the line; a pick in the Cells panel says why there.
+    if (!l->where.empty()) throw Error(fmt::format("{}: {}", l->where, l->error));
+    load_error = fmt::format("{}: {}", l->cell, l->error);
+    ctx.warn("lx view: " + load_error);
+    return false;
+  }
+  load_error.clear();
+  renderer.reset();  // the old cell's GL objects go before the new cell's are made
+  scene = std::move(l->scene);
+  report_missing(l->report, ctx);
   show_scene(false);
+  return true;
 }
 
 void ViewApp::load_model(scene::Scene model_scene) {
@@ -190,7 +256,7 @@ bool ViewApp::press(const std::string& key) {
   if (key == "F1") options.debug_lights = !options.debug_lights;
   else if (key == "F2") options.glow = !options.glow;
   else if (key == "F3") options.light_mode = scene::LightMode((int(options.light_mode) + 1) % 3);
-  else if (key == "F4") options.attenuation = scene::Attenuation((int(options.attenuation) + 1) % 3);
+  else if (key == "F4") options.attenuation = scene::Attenuation((int(options.attenuation) + 1) % 4);  // all four
   else if (key == "F5") options.msaa = options.msaa > 1 ? 1 : std::max(choices.msaa, 4);
   else if (key == "F10") panels = !panels;
   else if (key == "F") frame_picked();
@@ -271,13 +337,16 @@ int ViewApp::run(const Script* script) {
       else if (++resize_frames > 300) throw Error(fmt::format("{}: the window stayed {}x{}", script->file, fw, fh));
     }
     Clock::time_point script_start = Clock::now();
-    while (script && !resize_w && wait == 0 && script_shot.empty() && !tracer->script_waiting() &&
+    // A cell built on the worker is swapped in first, so that the script's next command sees it shown.
+    finish_load();
+    // A script's `cell` waits here, drawing frames under the progress bar, until the cell is shown.
+    while (script && !loading && !resize_w && wait == 0 && script_shot.empty() && !tracer->script_waiting() &&
            next < script->lines.size() && !quit) {
       const ScriptLine& l = script->lines[next++];
       const auto& a = l.args;
       try {
         if (l.command == "cell") {
-          load_cell(a[0]);
+          start_load(a[0], script->where(l));
         } else if (l.command == "camera") {
           RenderChoices rc = choices;
           rc.camera = a[0], rc.look_at = a[1];
@@ -313,9 +382,13 @@ int ViewApp::run(const Script* script) {
       }
     }
     if (quit) break;
-    if (has_pending_cell) {
+    if (has_pending_cell && !loading) {  // a pick made during a load waits for it
       has_pending_cell = false;
-      load_cell(pending_cell);
+      try {
+        start_load(pending_cell, "");
+      } catch (const Error& e) {
+        load_error = fmt::format("{}: {}", pending_cell, e.what());
+      }
     }
     double unframed_ms = ms_since(script_start);
 
@@ -337,9 +410,11 @@ int ViewApp::run(const Script* script) {
     bool left_now = glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
     if (left_now && !left_before) press_x = x, press_y = y, press_in_view = !io.WantCaptureMouse, dragging = false;
     if (left_now && std::hypot(x - press_x, y - press_y) > 3.0) dragging = true;
-    if (!left_now && left_before && press_in_view && !dragging) click(x, y);
+    // While a cell loads the 3D view takes no input: the camera and the pick belong to the cell on screen.
+    const bool view_input = !loading;
+    if (!left_now && left_before && press_in_view && !dragging && view_input) click(x, y);
     left_before = left_now;
-    if (!io.WantCaptureMouse) {
+    if (!io.WantCaptureMouse && view_input) {
       bool left = glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
       bool rightb = glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
       bool middle = glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
@@ -381,7 +456,9 @@ int ViewApp::run(const Script* script) {
       }
     }
     input.scroll = 0.0;
-    if (!io.WantCaptureKeyboard) {
+    if (!io.WantCaptureKeyboard && !view_input) {
+      if (pressed(GLFW_KEY_ESCAPE)) press("ESCAPE");  // quitting stops the load
+    } else if (!io.WantCaptureKeyboard) {
       float speed = float(dt) * fly_speed * (glfwGetKey(win, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ? 5.0f : 1.0f);
       glm::vec3 move(0.0f);
       if (glfwGetKey(win, GLFW_KEY_W) == GLFW_PRESS) move += fwd;
@@ -405,6 +482,7 @@ int ViewApp::run(const Script* script) {
     unframed_ms += tracer->update(*this, fw, fh);
     hovered_light = -1;  // the Lights panel sets it again while a row is under the mouse
     if (panels) draw_panels(*this);
+    draw_load_progress(*this);
     ImGui::Render();
     if (fw > 0 && fh > 0 && renderer) {
       options.width = fw, options.height = fh;
@@ -423,7 +501,11 @@ int ViewApp::run(const Script* script) {
       glfwSwapBuffers(win);
       frame_ms_sum += ms_since(frame_start) - unframed_ms;
       ++frames_timed;
+      if (loading) ++loading->frames;
     }
+    // While a cell loads, 30 frames a second are enough for the bar: the worker keeps the rest of the CPU
+    // (under llvmpipe every frame is drawn by the CPU the build runs on).
+    if (loading) std::this_thread::sleep_until(frame_start + std::chrono::milliseconds(33));
     if (wait > 0) --wait;
   }
   ImGui_ImplOpenGL3_Shutdown();
@@ -434,7 +516,12 @@ int ViewApp::run(const Script* script) {
 
 int run_view(const DataOptions& data, const CellOptions& cell, const RenderChoices& choices,
              const std::string& script_path, Context& ctx) {
-  if (choices.renderer != "raster") throw Error("lx view: the window shows the rasterizer only");
+  // --renderer picks the view the window opens in: the rasterizer, the trace over it, or the split.
+  std::optional<ViewMode> mode = choices.renderer == "raster"    ? std::optional(ViewMode::Raster)
+                                 : choices.renderer == "trace"   ? std::optional(ViewMode::Trace)
+                                 : choices.renderer == "compare" ? std::optional(ViewMode::Split)
+                                                                 : std::nullopt;
+  if (!mode) throw Error(fmt::format("lx view: --renderer '{}' is not raster, trace or compare", choices.renderer));
   // Read first: a bad script fails before any window opens.
   std::optional<Script> script;
   if (!script_path.empty()) script = read_script(script_path);
@@ -443,11 +530,13 @@ int run_view(const DataOptions& data, const CellOptions& cell, const RenderChoic
     ViewApp app(std::move(b.lw), choices, ctx);
     app.library = std::move(b.library);
     app.load_model(std::move(b.scene));
+    app.tracer->set_view(*mode);
     return app.run(script ? &*script : nullptr);
   }
   ViewApp app(load_world(data, ctx), choices, ctx);
   app.build = cell.build;
   app.load_cell(cell.cell);
+  app.tracer->set_view(*mode);
   return app.run(script ? &*script : nullptr);
 }
 

@@ -8,11 +8,19 @@
 // The ray tracer in the window (view_trace.h): T starts and stops it (the
 // trace over the whole view, refining a sample per pixel a pass), Y cycles
 // the view raster, trace, split (raster | trace | difference in thirds); the
-// Render panel's Trace section does the same and sets the spp cap.
+// Render panel's Trace section does the same and sets the spp cap;
+// --renderer trace or compare opens the window in the trace or split view.
+//
+// A cell picked in the Cells panel, or a script's `cell`, is built on a
+// worker thread (start_load) while the window draws the old cell under a
+// progress bar; a second pick waits for it (the latest pick wins).
 #pragma once
 
+#include <atomic>
+#include <chrono>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -36,7 +44,21 @@ struct ViewApp {
 
   // Builds `cell` (UTF-8, "" for the sample hall), frames it as --view auto
   // does (or with --camera/--look-at the first time) and makes a renderer for it.
+  // Waits for the build (the first cell, before the window's loop runs).
   void load_cell(const std::string& cell);
+  // The same on a worker thread while the window keeps drawing the old cell
+  // under a progress bar: only tes3::build_cell (and its report) runs there,
+  // into a scene of the load's own; finish_load, on the UI thread, swaps it
+  // in and does the GL part (renderer, tracer) and the rest of load_cell.
+  // Meanwhile nothing else reads lw.world or library (the panels keep to
+  // `cells`, the tracer to its copy of the old scene), and the Vfs and the
+  // ModelLibrary are safe to share. `where` is the script's FILE:LINE, ""
+  // for the Cells panel, whose errors are shown there instead of thrown.
+  // Throws at once for a model view (no cells).
+  void start_load(const std::string& cell, const std::string& where);
+  // When the load's worker is done: joins it and shows the cell (true), or
+  // keeps the old one on an error (a script's throws "FILE:LINE: ...").
+  bool finish_load();
   // One model instead of a cell (--model), built by the caller with the
   // library it now owns; framed from the front and lit from the camera as
   // lx render --model shows it.
@@ -71,7 +93,33 @@ struct ViewApp {
   bool panels = true;
   bool quit = false;
   std::string pending_cell;  // picked in the Cells panel; loaded between frames
-  bool has_pending_cell = false;
+  bool has_pending_cell = false;  // a pick during a load waits for it (a later pick replaces the waiting one)
+
+  // A cell being built (start_load). The worker writes done/total (atomics) while it runs and scene, report
+  // and error before it sets finished; the UI thread reads those only after finished.
+  struct CellLoad {
+    std::string cell, where;  // as start_load got them
+    std::chrono::steady_clock::time_point start;
+    std::atomic<size_t> done{0}, total{0};
+    std::atomic<bool> finished{false}, cancel{false};  // cancel: the window closes; the build stops
+    size_t frames = 0;  // drawn while it ran
+    scene::Scene scene;
+    tes3::BuildReport report;
+    std::string error;
+    std::thread thread;
+  };
+  std::unique_ptr<CellLoad> loading;  // null when no load runs
+  // The last load, for `state`'s load: the cell, references done of total, frames drawn meanwhile.
+  struct LoadInfo {
+    std::string cell, error;
+    size_t done = 0, total = 0, frames = 0;
+    double ms = 0.0;
+  };
+  LoadInfo last_load;
+  std::string load_error;  // the Cells panel's last failed pick, until the next load
+  // Test hook: LX_VIEW_LOAD_DELAY_MS (read once, at start) sleeps that long in the build's progress
+  // callback after every reference, so that a test sees frames drawn during a load of the small sample.
+  int load_delay_ms = 0;
   std::string pending_screenshot;  // the button and F12: after the frame is drawn
   float fly_speed = 400.0f;        // world units per second; the wheel scales it in fly mode
   bool orbit = false;  // right drag pans and the wheel dollies; in fly mode they look and set the speed
@@ -104,10 +152,15 @@ struct ViewApp {
  private:
   // After load_cell or load_model: the camera, particles, lights and a renderer for `scene`.
   void show_scene(bool model);
+  // start_load with the test hook's delay given: none for load_cell, which the window does not wait on.
+  void begin_load(const std::string& cell, const std::string& where, int delay_ms);
 };
 
 // The Cells, Render, Lights and Object panels (ImGui calls between NewFrame and Render).
 void draw_panels(ViewApp& app);
+// While a cell loads (app.loading): its name, a bar of the references placed, what it is doing and the time
+// so far, in a window at the middle of the view; shown with the panels hidden too.
+void draw_load_progress(const ViewApp& app);
 // "flicker", "pulse slow", "negative", ...: what a light's flags say, for the Lights panel and `state`.
 std::vector<std::string> light_flag_names(const scene::LightFlags& f);
 // "base", "dark", "detail", ...: a material's texture slot (scene::TextureSlot's order).

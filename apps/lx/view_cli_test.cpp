@@ -7,6 +7,7 @@
 // scene::select_lights chooses them, with its outline, F and a click on the sky; script errors name
 // the file and line.
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -450,6 +451,54 @@ TEST_F(ViewCli, HoveringALightsRowOrSetHighlightLightRingsItsBall) {
             count_colour(png("balls.png"), yellow, [&](int x, int y) { return !near_light(x, y); }));
   // The lights are listed with their flags (the hall's have none set, or some: a list either way).
   for (const auto& l : st["lights"]) EXPECT_TRUE(l["flags"].is_array());
+}
+
+// A cell loads on a worker while the window draws frames under the progress bar (LX_VIEW_LOAD_DELAY_MS, the
+// test hook, makes the sample's small hall take a while); the script's next command still sees it shown: a
+// screenshot at once is lx render of the new cell, and `state` reports the load, done at its total. A cell
+// that does not exist fails the script at its line and leaves the window as it was.
+TEST_F(ViewCli, ACellLoadsOnAWorkerWhileFramesAreDrawnAndTheNextCommandSeesItShown) {
+  test::Sample s;
+  const int W = 640, H = 360;
+  std::vector<std::string> args{"--openmw-cfg", s.cfg, "--cell", std::string(sample::kCellarName),
+                                "--width",      std::to_string(W), "--height", std::to_string(H)};
+  const int delay_ms = 5;
+  setenv("LX_VIEW_LOAD_DELAY_MS", std::to_string(delay_ms).c_str(), 1);
+  ViewRun r = view(fmt::format("set panels off\nwait 1\nstate {}\ncell {}\nscreenshot {}\nstate {}\nquit\n",
+                               path("cellar.json"), sample::kHallName, path("hall.png"), path("hall.json")),
+                   args);
+  unsetenv("LX_VIEW_LOAD_DELAY_MS");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const size_t hall_refs = s.manifest.cell(sample::kHallName)->refs_after_patch;
+  // The first cell, loaded before the window's loop: no frames drawn meanwhile, and no delay.
+  nlohmann::json cellar = nlohmann::json::parse(read_text(path("cellar.json")));
+  EXPECT_EQ(cellar["load"]["cell"], std::string(sample::kCellarName));
+  EXPECT_EQ(cellar["load"]["frames_while_loading"], 0);
+  EXPECT_EQ(cellar["load"]["done"], cellar["load"]["total"]);
+  EXPECT_EQ(cellar["load"]["total"], s.manifest.cell(sample::kCellarName)->refs_after_patch);
+  // The hall, from the script: frames drawn while it was built, every reference done, the hook's sleeps in
+  // its time, and the window showing it.
+  nlohmann::json hall = nlohmann::json::parse(read_text(path("hall.json")));
+  const nlohmann::json& load = hall["load"];
+  EXPECT_EQ(load["cell"], std::string(sample::kHallName));
+  EXPECT_EQ(load["total"], hall_refs);
+  EXPECT_EQ(load["done"], load["total"]);
+  EXPECT_GE(load["frames_while_loading"].get<int>(), 1) << load.dump();
+  EXPECT_GE(load["ms"].get<double>(), double(hall_refs * delay_ms));
+  EXPECT_EQ(load["error"], "");
+  EXPECT_EQ(hall["cell"], std::string(sample::kHallName));
+  // The screenshot right after `cell`: the hall as lx render frames it (no bar left over it).
+  test::CliResult c = test::run_lx({"render", "--quiet", "--openmw-cfg", s.cfg, "--cell", std::string(sample::kHallName),
+                                    "--width", std::to_string(W), "--height", std::to_string(H), "--out",
+                                    path("hall_render.png")});
+  ASSERT_EQ(c.code, 0) << c.err;
+  raster::DiffResult d = raster::diff_images(png("hall.png"), png("hall_render.png"));
+  EXPECT_TRUE(d.passed) << d.summary();
+
+  // An unknown cell: the build fails on the worker, the script with FILE:LINE.
+  ViewRun bad = view("wait 1\ncell No Such Place\nquit\n", args);
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.err.find("script.txt:2: no interior cell named 'No Such Place'"), std::string::npos) << bad.err;
 }
 
 TEST(ViewScript, ClickAndStateTakeTheirArguments) {

@@ -247,6 +247,10 @@ nlohmann::json ViewApp::state_json(double frame_ms, size_t frames) const {
   j["frames"] = frames;
   j["frame_ms"] = frames ? nlohmann::json(frame_ms) : nlohmann::json(nullptr);
   j["trace"] = tracer->state_json();  // running, samples, spp_cap, mrays_per_s, view, phase
+  // The last cell load (the first cell's included): references done of total, frames drawn while it ran.
+  j["load"] = {{"cell", last_load.cell},   {"done", last_load.done},
+               {"total", last_load.total}, {"frames_while_loading", last_load.frames},
+               {"ms", last_load.ms},       {"error", last_load.error}};
   return j;
 }
 

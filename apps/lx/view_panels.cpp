@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -31,6 +32,9 @@ void cells_panel(ViewApp& app) {
   ImGui::SetNextWindowSize(ImVec2(260, 320), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Cells")) return ImGui::End();
   ImGui::Text("%zu cells; showing %s", app.cells.size(), app.cell_label.c_str());
+  if (app.loading) ImGui::TextColored(ImVec4(1, 0.85f, 0.3f, 1), "loading %s", app.loading->cell.c_str());
+  if (app.has_pending_cell) ImGui::TextDisabled("next: %s", app.pending_cell.c_str());
+  if (!app.load_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", app.load_error.c_str());
   ImGui::InputText("search", search, sizeof search);
   if (ImGui::BeginChild("cell list")) {
     for (size_t i = 0; i < app.cells.size(); ++i) {
@@ -186,6 +190,31 @@ void object_panel(ViewApp& app) {
 }
 
 }  // namespace
+
+void draw_load_progress(const ViewApp& app) {
+  const ViewApp::CellLoad* l = app.loading.get();
+  if (!l) return;
+  size_t done = l->done.load(std::memory_order_relaxed), total = l->total.load(std::memory_order_relaxed);
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - l->start).count();
+  // done reaches total before the terrain, the water and the swap: say so rather than sit at a full bar.
+  const char* doing = total == 0 && done == 0 ? "reading the cell"
+                      : done < total           ? "placing references"
+                                               : "terrain and water, then the renderer";
+  const ImVec2 screen = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(screen.x * 0.5f, screen.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(std::min(420.0f, std::max(screen.x - 16.0f, 120.0f)), 0), ImGuiCond_Always);
+  ImGui::SetNextWindowFocus();  // over the panels
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
+                                 ImGuiWindowFlags_NoSavedSettings;
+  if (ImGui::Begin("Loading a cell", nullptr, flags)) {
+    ImGui::TextUnformatted(l->cell.empty() ? "(the sample hall)" : l->cell.c_str());
+    std::string of = total ? fmt::format("{} / {} references", done, total) : std::string("...");
+    ImGui::ProgressBar(total ? float(done) / float(total) : 0.0f, ImVec2(-1, 0), of.c_str());
+    ImGui::Text("%s, %.1f s", doing, seconds);
+    if (app.has_pending_cell) ImGui::TextDisabled("then %s", app.pending_cell.c_str());
+  }
+  ImGui::End();
+}
 
 void draw_panels(ViewApp& app) {
   cells_panel(app);

@@ -2,7 +2,9 @@
 // (and docs screenshots) run the real window. The file is read and checked
 // whole before the window opens, so a typo fails at once with its line.
 //
-//   cell NAME                  load a cell (interior name or exterior X,Y) and frame it
+//   cell NAME                  load a cell (interior name or exterior X,Y) and frame it; it is built on a worker
+//                              while frames are drawn under a progress bar, and the next command runs once it
+//                              is shown (a cell that does not exist fails the script with the line)
 //   camera X,Y,Z LX,LY,LZ      eye and look-at point (as lx render --camera/--look-at)
 //   set OPTION VALUE           light-mode, max-lights, attenuation, fog, msaa, glow, debug-lights,
 //                              debug-radius, anisotropy, panels (on|off), camera-mode (fly|orbit),
@@ -20,7 +22,9 @@
 //                              those the slot limit dropped), the lights with their flags, counts, and frame_ms:
 //                              the mean wall time of the frames drawn since the last state (or the start), each
 //                              from its events to its swap, less script work (commands, screenshots, cell loads)
-//                              and the trace's pacing; trace: running, samples, spp_cap, mrays_per_s, view, phase
+//                              and the trace's pacing; trace: running, samples, spp_cap, mrays_per_s, view, phase;
+//                              load, the last cell load: cell, done and total (references), frames_while_loading,
+//                              ms, error (LX_VIEW_LOAD_DELAY_MS=N, a test hook, sleeps N ms a reference)
 //   wait FRAMES                draw this many frames
 //   trace PASSES               trace the view (switching to the trace view from raster) until the window shows
 //                              PASSES samples per pixel, and hold it there: the picture lx render --renderer trace

@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "lx/view_app.h"
+#include "raster/gl_program.h"
 #include "raster/image_diff.h"
 #include "tes3/textures.h"
 
@@ -28,8 +29,9 @@ constexpr std::chrono::seconds kScriptTimeout{300};
 // otherwise spin, and under llvmpipe every frame is drawn by the CPU the trace runs on.
 constexpr std::chrono::microseconds kFramePeriod{16667};
 // How often the split view's difference is made again when no new pass came (the raster can change alone:
-// MSAA, glow, debug lights).
-constexpr double kDiffRefreshSeconds = 0.25;
+// MSAA, glow, debug lights). Each time reads the frame back and compares it on the UI thread: at 1280x720 on
+// llvmpipe, every 0.25 s was nearly every frame and took the split to 2.5x the raster view's frame time.
+constexpr double kDiffRefreshSeconds = 2.0;
 
 bool same_camera(const scene::Camera& a, const scene::Camera& b) {
   return a.position == b.position && a.target == b.target && a.up == b.up && a.fov_degrees == b.fov_degrees &&
@@ -69,21 +71,6 @@ void upload(GLuint texture, int w, int h, const uint8_t* rgba) {
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
-}
-
-GLuint compile(GLenum kind, const char* source) {
-  GLuint s = glCreateShader(kind);
-  glShaderSource(s, 1, &source, nullptr);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[1024] = "";
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    glDeleteShader(s);
-    throw Error(fmt::format("lx view: the trace view's shader: {}", log));
-  }
-  return s;
 }
 
 // The GL state the trace quad changes, put back as it was: the rasterizer and ImGui's backend set what they
@@ -288,9 +275,9 @@ ViewTracer::ViewTracer(const RenderChoices& c)
   int cores = int(std::thread::hardware_concurrency());
   threads_ = c.threads > 0 ? c.threads : std::max(1, cores - 1);
   base_.threads = threads_;
-  // --spp caps the window's trace when it is given (anything but its default, 4, which is lx render's
-  // one-off picture and too few to watch refine); otherwise it refines up to 1024 samples.
-  spp_cap_ = c.spp != RenderChoices{}.spp ? c.spp : 1024;
+  // --spp caps the window's trace when it is on the command line (its default, 4, is lx render's one-off
+  // picture and too few to watch refine); otherwise it refines up to 1024 samples.
+  spp_cap_ = c.spp_given ? c.spp : 1024;
 }
 
 ViewTracer::~ViewTracer() {
@@ -414,16 +401,7 @@ uniform sampler2D image;
 out vec4 colour;
 void main() { colour = vec4(texture(image, uv).rgb, 1.0); }
 )";
-  GLuint v = compile(GL_VERTEX_SHADER, vs), f = compile(GL_FRAGMENT_SHADER, fs);
-  program_ = glCreateProgram();
-  glAttachShader(program_, v);
-  glAttachShader(program_, f);
-  glLinkProgram(program_);
-  glDeleteShader(v);
-  glDeleteShader(f);
-  GLint ok = 0;
-  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
-  if (!ok) throw Error("lx view: the trace view's shader program does not link");
+  program_ = raster::link_program(vs, fs, "lx view: the trace view's shader");
   u_image_ = glGetUniformLocation(program_, "image");
   glGenVertexArrays(1, &vao_);  // core profile: a draw needs one bound, even with no attributes
   GLuint tex[2];

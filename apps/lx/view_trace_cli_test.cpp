@@ -186,6 +186,38 @@ TEST_F(ViewTraceCli, ScriptErrorsNameTheLine) {
 }
 
 // Read before any window opens: trace takes one pass count.
+// --renderer trace and compare open the window in the trace and split views (before any script command
+// changes the view), and the trace runs there as `trace N` asks; --spp caps it when given, its default value
+// included, and without it the cap is 1024.
+TEST_F(ViewTraceCli, RendererTraceAndCompareOpenTheTraceAndSplitViewsAndSppCapsWhenGiven) {
+  auto run = [&](const std::vector<std::string>& extra, const std::string& tag) {
+    std::vector<std::string> args = {"--width", std::to_string(kW), "--height", std::to_string(kH), "--camera", kEye,
+                                     "--look-at", kAt};
+    args.insert(args.end(), kTraceOptions.begin(), kTraceOptions.end());
+    args.insert(args.end(), extra.begin(), extra.end());
+    test::ViewRun r = test::run_view(*xvfb_, dir_.path(),
+                                     fmt::format("set panels off\nwait 1\nstate {}\ntrace 2\nstate {}\nquit\n",
+                                                 path(tag + "_open.json"), path(tag + "_traced.json")),
+                                     args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    auto read = [&](const std::string& name) {
+      std::vector<uint8_t> b = read_file(path(name));
+      return nlohmann::json::parse(std::string(b.begin(), b.end()))["trace"];
+    };
+    return std::pair{read(tag + "_open.json"), read(tag + "_traced.json")};
+  };
+  auto [trace_open, traced] = run({"--renderer", "trace"}, "trace");
+  EXPECT_EQ(trace_open["view"], "trace");
+  EXPECT_EQ(traced["view"], "trace");
+  EXPECT_EQ(traced["samples"], 2);
+  EXPECT_EQ(traced["spp_cap"], 1024);
+  auto [split_open, split_traced] = run({"--renderer", "compare", "--spp", "4"}, "compare");
+  EXPECT_EQ(split_open["view"], "split");
+  EXPECT_EQ(split_traced["view"], "split");
+  EXPECT_EQ(split_traced["samples"], 2);
+  EXPECT_EQ(split_traced["spp_cap"], 4);  // the default's value, given: a cap all the same
+}
+
 TEST(ViewTraceScript, TraceTakesOnePassCount) {
   cli::Script s = cli::parse_script("trace 8\nset view split\nset trace-spp 256\n", "s.txt");
   ASSERT_EQ(s.lines.size(), 3u);
