@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # make readme-images: the README's pictures, made from the sample data with
 # the demo's own commands at 480x270 into docs/images/; lx view's window
-# (view.png) under an Xvfb of its own, scripted, when Xvfb is installed. The
+# (view.png, view_pick.png, view_split.png) under an Xvfb of its own,
+# scripted, when Xvfb is installed. The
 # map viewer's screenshot (docs/images/map.png) comes from make test-web with
 # LX_UPDATE_DOCS=1, since it needs Chromium; it is made here too when
 # Chromium is installed.
@@ -30,6 +31,13 @@ if [ -x /usr/bin/Xvfb ]; then
     "screenshot $PWD/$out/view.png" quit > "$tmp/view.txt"
   DISPLAY=$display "$lx" view --quiet --openmw-cfg "$tmp/data/openmw.cfg" --cell "Lx Sample Hall" \
     --width 960 --height 540 --script "$tmp/view.txt" || { kill $xvfb; exit 1; }
+  # A pick on the floor, 4 lights a draw (outlined, the Object panel with the lights it got and lost), and the
+  # ray tracer in the window beside the rasterizer: raster | trace | difference.
+  printf '%s\n' "set light-mode per-object" "set max-lights 4" "click 420 510" "wait 3" \
+    "screenshot $PWD/$out/view_pick.png" "set panels off" "set view split" "trace 8" \
+    "screenshot $PWD/$out/view_split.png" quit > "$tmp/pick.txt"
+  DISPLAY=$display "$lx" view --quiet --openmw-cfg "$tmp/data/openmw.cfg" --cell "Lx Sample Hall" \
+    --width 960 --height 540 --light-samples 8 --compare-tolerance 32 --script "$tmp/pick.txt" || { kill $xvfb; exit 1; }
   kill $xvfb
 fi
 if command -v chromium > /dev/null; then
