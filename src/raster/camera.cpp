@@ -7,28 +7,6 @@
 
 namespace lx::raster {
 
-glm::mat4 view_matrix(const scene::Camera& c) {
-  glm::vec3 forward = c.target - c.position;
-  if (glm::dot(forward, forward) < 1e-12f) forward = {0.0f, 1.0f, 0.0f};
-  forward = glm::normalize(forward);
-  glm::vec3 up = c.up;
-  // An up vector along the view direction leaves lookAt undefined.
-  if (glm::dot(up, up) < 1e-12f || std::abs(glm::dot(glm::normalize(up), forward)) > 0.9999f)
-    up = std::abs(forward.z) < 0.9f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
-  return glm::lookAt(c.position, c.position + forward, up);
-}
-
-glm::mat4 projection_matrix(const scene::Camera& c, float aspect) {
-  float near_plane = std::max(c.near_plane, 1e-4f);
-  float far_plane = std::max(c.far_plane, near_plane * 2.0f);
-  if (c.orthographic) {
-    float h = c.ortho_height * 0.5f, w = h * aspect;
-    return glm::ortho(-w, w, -h, h, near_plane, far_plane);
-  }
-  float fov = std::clamp(c.fov_degrees, 1.0f, 179.0f);
-  return glm::perspective(glm::radians(fov), aspect, near_plane, far_plane);
-}
-
 std::optional<glm::vec2> project_to_pixel(const scene::Camera& c, int width, int height, const glm::vec3& p) {
   glm::mat4 vp = projection_matrix(c, float(width) / float(height)) * view_matrix(c);
   glm::vec4 clip = vp * glm::vec4(p, 1.0f);

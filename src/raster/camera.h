@@ -7,12 +7,14 @@
 
 #include <glm/glm.hpp>
 
+#include "scene/camera.h"
 #include "scene/scene.h"
 
 namespace lx::raster {
 
-glm::mat4 view_matrix(const scene::Camera& camera);
-glm::mat4 projection_matrix(const scene::Camera& camera, float aspect);
+// The scene layer's (scene/camera.h), so that the rasterizer and a picker agree on one camera.
+using scene::projection_matrix;
+using scene::view_matrix;
 
 // Where a world point lands in a width x height frame: x to the right, y
 // down from the top row, pixel centres at .5. Nothing when it is behind the

@@ -202,19 +202,32 @@ Camera frame_object(const Scene& scene, float aspect, float fov) {
   return c;
 }
 
-glm::mat4 view_matrix(const Camera& c) {
+ViewBasis view_basis(const Camera& c) {
+  glm::vec3 forward = c.target - c.position;
+  if (glm::dot(forward, forward) < 1e-12f) forward = {0.0f, 1.0f, 0.0f};
+  forward = glm::normalize(forward);
   glm::vec3 up = c.up;
-  glm::vec3 dir = glm::normalize(c.target - c.position);
-  if (std::abs(glm::dot(dir, glm::normalize(up))) > 0.999f) up = {0, 1, 0};
-  return glm::lookAt(c.position, c.target, up);
+  // An up vector along the view direction leaves lookAt undefined.
+  if (glm::dot(up, up) < 1e-12f || std::abs(glm::dot(glm::normalize(up), forward)) > 0.9999f)
+    up = std::abs(forward.z) < 0.9f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+  glm::vec3 right = glm::normalize(glm::cross(forward, up));
+  return {forward, right, glm::cross(right, forward)};
+}
+
+glm::mat4 view_matrix(const Camera& c) {
+  ViewBasis b = view_basis(c);
+  return glm::lookAt(c.position, c.position + b.forward, b.up);
 }
 
 glm::mat4 projection_matrix(const Camera& c, float aspect) {
+  float near_plane = std::max(c.near_plane, 1e-4f);
+  float far_plane = std::max(c.far_plane, near_plane * 2.0f);
   if (c.orthographic) {
     float h = c.ortho_height * 0.5f, w = h * aspect;
-    return glm::ortho(-w, w, -h, h, c.near_plane, c.far_plane);
+    return glm::ortho(-w, w, -h, h, near_plane, far_plane);
   }
-  return glm::perspective(glm::radians(c.fov_degrees), aspect, c.near_plane, c.far_plane);
+  float fov = std::clamp(c.fov_degrees, 1.0f, 179.0f);
+  return glm::perspective(glm::radians(fov), aspect, near_plane, far_plane);
 }
 
 }  // namespace lx::scene

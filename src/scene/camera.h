@@ -41,7 +41,18 @@ Camera frame_object(const Scene& scene, float aspect, float fov_degrees = 45.0f)
 // planes that hold the scene's bounds.
 Camera look_at(const Scene& scene, const glm::vec3& eye, const glm::vec3& target, float fov_degrees);
 
-// World to clip (OpenGL conventions: right-handed view, depth -1..1).
+// The camera's unit axes as every renderer and picker reads them: forward
+// (to the target; +Y when the target is the eye), right, and up (the
+// camera's up made orthogonal; when that is zero or along the view, world
+// +Z, or +Y looking straight up or down).
+struct ViewBasis {
+  glm::vec3 forward, right, up;
+};
+ViewBasis view_basis(const Camera& c);
+
+// World to clip (OpenGL conventions: right-handed view, depth -1..1), with
+// the basis above; the near plane at least 1e-4, the far plane at least
+// twice it, the field of view clamped to 1..179 degrees.
 glm::mat4 view_matrix(const Camera& c);
 glm::mat4 projection_matrix(const Camera& c, float aspect);
 

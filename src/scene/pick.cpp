@@ -3,19 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scene/camera.h"
+
 namespace lx::scene {
 
 Ray pixel_ray(const Camera& c, int width, int height, float x, float y) {
-  // raster::view_matrix's basis (glm::lookAt's s, u, f) ...
-  glm::vec3 f = c.target - c.position;
-  if (glm::dot(f, f) < 1e-12f) f = {0.0f, 1.0f, 0.0f};
-  f = glm::normalize(f);
-  glm::vec3 up = c.up;
-  if (glm::dot(up, up) < 1e-12f || std::abs(glm::dot(glm::normalize(up), f)) > 0.9999f)
-    up = std::abs(f.z) < 0.9f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
-  glm::vec3 s = glm::normalize(glm::cross(f, up));
-  glm::vec3 u = glm::cross(s, f);
-  // ... and raster::projection_matrix's planes and extents, run backwards.
+  // view_matrix's basis (glm::lookAt's s, u, f) ...
+  ViewBasis basis = view_basis(c);
+  glm::vec3 f = basis.forward, s = basis.right, u = basis.up;
+  // ... and projection_matrix's planes and extents, run backwards.
   float near_plane = std::max(c.near_plane, 1e-4f);
   float far_plane = std::max(c.far_plane, near_plane * 2.0f);
   float aspect = float(std::max(width, 1)) / float(std::max(height, 1));

@@ -28,7 +28,7 @@ struct Ray {
 // Perspective rays start at the eye; orthographic ones on the plane through
 // it. t_min and t_max are where the ray crosses the near and far planes, so
 // that a pick meets only what the rasterizer can show. The camera is read as
-// raster::view_matrix / projection_matrix read it (field of view clamped to
+// view_matrix / projection_matrix (camera.h, the rasterizer's) read it (field of view clamped to
 // 1..179 degrees, the same fallback for an up vector along the view).
 Ray pixel_ray(const Camera& camera, int width, int height, float x, float y);
 
