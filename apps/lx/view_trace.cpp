@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <tuple>
 #include <utility>
 
 #include <fmt/format.h>
@@ -33,37 +32,10 @@ constexpr std::chrono::microseconds kFramePeriod{16667};
 // llvmpipe, every 0.25 s was nearly every frame and took the split to 2.5x the raster view's frame time.
 constexpr double kDiffRefreshSeconds = 2.0;
 
-bool same_camera(const scene::Camera& a, const scene::Camera& b) {
-  return a.position == b.position && a.target == b.target && a.up == b.up && a.fov_degrees == b.fov_degrees &&
-         a.orthographic == b.orthographic && a.ortho_height == b.ortho_height && a.near_plane == b.near_plane &&
-         a.far_plane == b.far_plane;
-}
-
-auto light_fields(const scene::PointLight& l) {
-  const scene::LightFlags& f = l.flags;
-  return std::tie(l.position, l.color, l.radius, l.emitter_radius, f.negative, f.flicker, f.flicker_slow, f.pulse,
-                  f.pulse_slow, f.off_by_default, f.fire, l.glow_radius, l.glow_strength);
-}
-
-bool same_lights(const std::vector<scene::PointLight>& a, const std::vector<scene::PointLight>& b) {
-  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
-                    [](const auto& x, const auto& y) { return light_fields(x) == light_fields(y); });
-}
-
-// Every TraceOptions field, as text: two jobs trace the same picture when these are equal.
-std::string options_key(const trace::TraceOptions& o) {
-  glm::vec3 bg = o.background.value_or(glm::vec3(-1.0f));
-  return fmt::format("{}x{} spp {} ls {} b {} seed {} sh {} am {} lsm {} seq {} size {} att {} clamp {} mode {} max {} "
-                     "sun {} mis {} bg {},{},{} {} threads {} tile {} every {}",
-                     o.width, o.height, o.spp, o.light_samples, o.bounces, o.seed, int(o.shadows), int(o.area_mode),
-                     int(o.light_sampling), int(o.sequence), o.light_size.value_or(-1.0f), int(o.attenuation),
-                     o.clamp_lighting, int(o.light_mode), o.max_lights, o.sun_shadows, o.mis, bg.x, bg.y, bg.z,
-                     o.background.has_value(), o.threads, o.tile_size, o.progressive_every);
-}
-
+// Scene, fog, camera, lights and every option equal: the same picture (the types' defaulted ==).
 bool same_job(const TraceJob& a, const TraceJob& b) {
-  return a.scene == b.scene && a.fog == b.fog && same_camera(a.camera, b.camera) && same_lights(a.lights, b.lights) &&
-         options_key(a.options) == options_key(b.options);
+  return a.scene == b.scene && a.fog == b.fog && a.camera == b.camera && a.lights == b.lights &&
+         a.options == b.options;
 }
 
 void upload(GLuint texture, int w, int h, const uint8_t* rgba) {

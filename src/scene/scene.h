@@ -138,6 +138,7 @@ struct LightFlags {
   bool pulse = false, pulse_slow = false;
   bool off_by_default = false;
   bool fire = false;
+  bool operator==(const LightFlags&) const = default;
 };
 
 struct PointLight {
@@ -150,6 +151,8 @@ struct PointLight {
   // Debug and glow overrides (renderer options may scale them globally).
   std::optional<float> glow_radius, glow_strength;
   int object = -1;  // index into Scene::objects, -1 none
+  // Every field: a viewer restarts its trace when a light differs at all.
+  bool operator==(const PointLight&) const = default;
 };
 
 struct Environment {
@@ -172,6 +175,7 @@ struct Camera {
   bool orthographic = false;
   float ortho_height = 1000.0f;    // world units visible vertically, orthographic only
   float near_plane = 1.0f, far_plane = 20000.0f;
+  bool operator==(const Camera&) const = default;
 };
 
 // One placed thing that instances and lights belong to (a cell reference,

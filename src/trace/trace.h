@@ -108,6 +108,8 @@ struct TraceOptions {
   // 0 renders tile by tile with every sample at once. The final image is the
   // same either way.
   int progressive_every = 0;
+  // Every field: two renders with equal options (and scene and camera) make the same picture.
+  bool operator==(const TraceOptions&) const = default;
 };
 
 // Rows top to bottom, 4 floats a pixel: the colour before the final clamp
