@@ -114,11 +114,13 @@ ViewApp::PickedLights ViewApp::picked_lights() const {
   for (size_t i = 0; i < all_lights.size(); ++i)
     if (light_on[i]) to_all.push_back(int(i));
   // The draw's bounds and the rasterizer's calls (raster/renderer_lights.cpp, assign_lights and
-  // begin_light_lists): PerObject ranks every light that reaches the box and keeps max_lights of them;
-  // NearestCamera gives every draw the frame's nearest; All culls to the lights that reach the box.
+  // begin_light_lists), with the slot limit its last frame had: PerObject takes per_object_lights' `got`;
+  // NearestCamera gives every draw the frame's nearest (dropped: the lights that reach it and are not among
+  // them); All culls to the lights that reach the box.
+  size_t slots = renderer && renderer->stats().light_slots ? renderer->stats().light_slots : options.max_lights;
   scene::Bounds world = scene::instance_bounds(scene, scene.instances[picked]);
-  std::vector<int> reach = scene::select_lights(scene, scene::LightMode::PerObject, options.attenuation, world,
-                                                cam.position, scene.lights.size());
+  std::vector<int> reach =
+      scene::per_object_lights(scene, options.attenuation, world, cam.position, scene.lights.size()).got;
   std::vector<int> got;
   std::vector<int> dropped;
   switch (options.light_mode) {
@@ -126,13 +128,13 @@ ViewApp::PickedLights ViewApp::picked_lights() const {
       got = reach;
       std::sort(got.begin(), got.end());  // the frame's order
       break;
-    case scene::LightMode::PerObject:
-      got.assign(reach.begin(), reach.begin() + std::ptrdiff_t(std::min(reach.size(), options.max_lights)));
-      dropped.assign(reach.begin() + std::ptrdiff_t(got.size()), reach.end());
+    case scene::LightMode::PerObject: {
+      scene::DrawLights d = scene::per_object_lights(scene, options.attenuation, world, cam.position, slots);
+      got = std::move(d.got), dropped = std::move(d.dropped);
       break;
+    }
     case scene::LightMode::NearestCamera: {
-      got = scene::select_lights(scene, scene::LightMode::NearestCamera, options.attenuation, {}, cam.position,
-                                 options.max_lights);
+      got = scene::select_lights(scene, scene::LightMode::NearestCamera, options.attenuation, {}, cam.position, slots);
       std::set<int> taken(got.begin(), got.end());
       for (int i : reach)
         if (!taken.count(i)) dropped.push_back(i);

@@ -71,6 +71,7 @@ struct RenderStats {
   size_t triangles = 0;      // last frame, over its draws (the highlight outline not counted)
   size_t instances_culled = 0;  // last frame, by the frustum
   size_t lights_uploaded = 0;   // last frame
+  size_t light_slots = 0;       // last frame: a draw's slot limit (max_lights, at most what a draw's list holds)
   size_t light_loop_passes = 0; // last frame: sum over draws of the lights a fragment loops over (grid: the cells' mean)
   size_t grid_draws = 0;        // last frame: draws that used a light grid
   size_t programs_built = 0;    // by this renderer, in total

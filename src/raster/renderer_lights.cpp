@@ -59,6 +59,7 @@ void Renderer::Impl::begin_light_lists(const scene::Camera& camera, const Raster
          " a draw can take; using " + std::to_string(cap));
     frame_max_lights = cap;
   }
+  stats.light_slots = frame_max_lights;
   nearest_slots.clear();
   nearest_dropped.assign(dropped_words(), 0u);
   if (o.light_mode != scene::LightMode::NearestCamera) return;
@@ -110,19 +111,11 @@ LightLoop Renderer::Impl::assign_lights(DrawItem& item, const scene::Bounds& wor
       return LightLoop::List;
     }
     case scene::LightMode::PerObject: {
-      std::vector<int> ranked = scene::select_lights(scene, scene::LightMode::PerObject, o.attenuation, world,
-                                                     camera.position, scene.lights.size());
-      size_t taken = 0;
-      for (int i : ranked) {
-        int s = slot_of_light[i];
-        if (taken < frame_max_lights) {
-          light_index.push_back(s);
-          ++taken;
-        } else if (hatch) {
-          set_dropped(&dropped[item.dropped_begin], s);
-        }
-      }
-      item.lights_count = taken;
+      scene::DrawLights d = scene::per_object_lights(scene, o.attenuation, world, camera.position, frame_max_lights);
+      for (int i : d.got) light_index.push_back(slot_of_light[i]);
+      if (hatch)
+        for (int i : d.dropped) set_dropped(&dropped[item.dropped_begin], slot_of_light[i]);
+      item.lights_count = d.got.size();
       return LightLoop::List;
     }
     case scene::LightMode::NearestCamera:

@@ -67,4 +67,15 @@ std::vector<int> select_lights(const Scene& scene, LightMode mode, Attenuation a
   return out;
 }
 
+DrawLights per_object_lights(const Scene& scene, Attenuation att, const Bounds& b, const glm::vec3& camera,
+                             size_t slots) {
+  DrawLights d;
+  d.got = select_lights(scene, LightMode::PerObject, att, b, camera, scene.lights.size());
+  if (d.got.size() > slots) {
+    d.dropped.assign(d.got.begin() + std::ptrdiff_t(slots), d.got.end());
+    d.got.resize(slots);
+  }
+  return d;
+}
+
 }  // namespace lx::scene

@@ -180,4 +180,14 @@ std::string_view light_mode_name(LightMode mode);
 std::vector<int> select_lights(const Scene& scene, LightMode mode, Attenuation att, const Bounds& object_bounds,
                                const glm::vec3& camera, size_t max_lights);
 
+// One draw's lights in the per-object mode, as the rasterizer gives them:
+// of select_lights' ranking of every light that reaches `object_bounds`,
+// the first `slots` (in slot order) and the rest, which the slot limit
+// dropped. A viewer that tells which lights an object got calls the same.
+struct DrawLights {
+  std::vector<int> got, dropped;
+};
+DrawLights per_object_lights(const Scene& scene, Attenuation att, const Bounds& object_bounds, const glm::vec3& camera,
+                             size_t slots);
+
 }  // namespace lx::scene
