@@ -1,6 +1,7 @@
 #include "trace/trace_scene.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <mutex>
 #include <set>
 
@@ -176,8 +177,14 @@ void TraceScene::build(const scene::Scene& sc, const scene::TextureDecoder& deco
     }
 
   auto errors = std::make_unique<DeviceErrors>();
-  device = rtcNewDevice(nullptr);
-  if (!device) throw Error("Embree: cannot create a device (error " + std::to_string(rtcGetDeviceError(nullptr)) + ")");
+  // LX_EMBREE_CONFIG, when set, is Embree's device configuration (its
+  // rtcNewDevice string, e.g. "isa=avx2"): benchmarks use it to time the
+  // kernels a CPU without AVX-512 runs on one that has it.
+  const char* config = std::getenv("LX_EMBREE_CONFIG");
+  device = rtcNewDevice(config && *config ? config : nullptr);
+  if (!device)
+    throw Error("Embree: cannot create a device (error " + std::to_string(rtcGetDeviceError(nullptr)) + ")" +
+                (config && *config ? std::string(" with LX_EMBREE_CONFIG '") + config + "'" : std::string()));
   rtcSetDeviceErrorFunction(device, on_embree_error, errors.get());
 
   meshes.resize(sc.meshes.size());
