@@ -52,6 +52,9 @@ void add_render_options(CLI::App* cmd, RenderChoices& c, bool one_image) {
   auto* t = "Ray tracer";
   cmd->add_option("--shadows", c.shadows, "none, hard or soft")->group(t);
   cmd->add_option("--area-mode", c.area_mode, "area (light from each sample point) or soft-shadow (centre light times the visible fraction)")->group(t);
+  cmd->add_option("--light-pick", c.light_pick,
+                  "every (--light-samples rays to each light) or one (--light-samples rays in all, to lights drawn by their light here)")
+      ->group(t);
   cmd->add_option("--light-sampling", c.light_sampling, "cone (uniform solid angle) or uniform-area (naive, for comparison)")->group(t);
   cmd->add_option("--sequence", c.sequence, "sobol, sobol-owen or random")->group(t);
   cmd->add_option("--spp", c.spp, "Pixel samples")->check(CLI::Range(1, 65536))->group(t);
@@ -78,10 +81,10 @@ void apply_scene_choices(scene::Scene& s, const RenderChoices& c) {
 std::string picture_key(const RenderChoices& c) {
   return fmt::format(
       "{} {}x{} cam '{}' '{}' fov {} view {} time {} att {} mode {} max {} fog {} amb {} clamp {} msaa {} debug {} {} "
-      "glow {} aniso {} shadows {} area {} sampling {} seq {} spp {} ls {} bounces {} seed {} size {}",
+      "glow {} aniso {} shadows {} area {} pick {} sampling {} seq {} spp {} ls {} bounces {} seed {} size {}",
       c.renderer, c.width, c.height, c.camera, c.look_at, c.fov.value_or(-1.0f), c.view, c.time, c.attenuation,
       c.light_mode, c.max_lights, !c.no_fog, !c.no_ambient, !c.no_clamp, c.msaa, c.debug_lights, c.debug_radius, c.glow,
-      c.anisotropy, c.shadows, c.area_mode, c.light_sampling, c.sequence, c.spp, c.light_samples, c.bounces, c.seed,
+      c.anisotropy, c.shadows, c.area_mode, c.light_pick, c.light_sampling, c.sequence, c.spp, c.light_samples, c.bounces, c.seed,
       c.light_size.value_or(-1.0f));
 }
 
@@ -158,6 +161,7 @@ trace::TraceOptions trace_options(const RenderChoices& c) {
   o.max_lights = c.max_lights;
   o.shadows = choice<trace::Shadows>(c.shadows, "--shadows", "none, hard, soft", trace::parse_shadows);
   o.area_mode = choice<trace::AreaMode>(c.area_mode, "--area-mode", "area, soft-shadow", trace::parse_area_mode);
+  o.light_pick = choice<trace::LightPick>(c.light_pick, "--light-pick", "every, one", trace::parse_light_pick);
   o.light_sampling = choice<trace::LightSampling>(c.light_sampling, "--light-sampling", "cone, uniform-area",
                                                   trace::parse_light_sampling);
   o.sequence = choice<trace::SampleSequence>(c.sequence, "--sequence", "sobol, sobol-owen, random", trace::parse_sequence);

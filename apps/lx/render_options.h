@@ -44,6 +44,7 @@ struct RenderChoices {
   // Ray tracer.
   std::string shadows = "soft";
   std::string area_mode = "area";
+  std::string light_pick = "every";
   std::string light_sampling = "cone";
   std::string sequence = "sobol";
   int spp = 4;

@@ -1,6 +1,8 @@
 #include "trace/direct.h"
 
+#include <algorithm>
 #include <cmath>
+#include <span>
 #include <limits>
 #include <vector>
 
@@ -11,6 +13,7 @@ namespace lx::trace {
 namespace {
 
 bool is_zero(const glm::vec3& v) { return v.x == 0.0f && v.y == 0.0f && v.z == 0.0f; }
+float luminance(const glm::vec3& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
 
 float power_heuristic(float a, float b) {
   float a2 = a * a, b2 = b * b;
@@ -94,6 +97,87 @@ void queue_light(const RenderContext& ctx, const DirectQuery& q, int index, cons
   }
 }
 
+// LightPick::One: the query's N shadow rays in all, each to one light of
+// the list drawn with probability p_i = w_i / sum(w), where w_i is the
+// luminance of the light's unshadowed term at the point. In SoftShadow and
+// Hard modes that is the term itself. In Area mode it is a bound-like
+// stand-in (the attenuation at the sphere's near side, the cosine floored
+// at r/d), which is never 0 while part of the sphere is in reach and above
+// the horizon, so that no light that gives something goes undrawn. Each
+// ray's light is divided by p_i, so the mean is queue_light's sum over the
+// list. A point that every light reaches unshadowed gets that sum with no
+// noise in SoftShadow and Hard modes when the lights share one colour.
+// Rays leave from the side of the surface facing the light's centre, as
+// queue_light's do.
+void pick_lights(const RenderContext& ctx, const DirectQuery& q, std::span<const int> lights, ShadowBatch& batch,
+                 std::vector<Slot>& slots) {
+  const TraceOptions& o = ctx.opt;
+  const SurfacePoint& sp = q.sp;
+  const glm::vec3& p = sp.position;
+  const glm::vec3& n = sp.normal;
+  thread_local std::vector<float> cdf;
+  thread_local std::vector<glm::vec3> terms;
+  cdf.clear();
+  terms.clear();
+  float total = 0.0f;
+  for (int i : lights) {
+    const scene::PointLight& l = ctx.scene.source.lights[i];
+    const float r = ctx.lights.emitter_radius[i];
+    glm::vec3 term(0.0f);
+    float w = 0.0f;
+    if (o.shadows == Shadows::Hard || o.area_mode == AreaMode::SoftShadow) {
+      term = scene::light_term(l, o.attenuation, q.colors, l.position, p, n);
+      w = std::abs(luminance(term));
+    } else {
+      glm::vec3 to_c = l.position - p;
+      float d = glm::length(to_c);
+      if (d - r < scene::influence_radius(o.attenuation, l.radius) && glm::dot(n, to_c) > -r) {
+        float att = scene::attenuation(o.attenuation, l.radius, std::max(d - r, 1e-3f));
+        float cos_floor = d > r ? std::max(glm::dot(n, to_c) / d, r / d) : 1.0f;
+        w = std::abs(luminance(att * cos_floor * l.color * q.colors.diffuse));
+      }
+    }
+    if (!(w > 0.0f) || !std::isfinite(w)) w = 0.0f;
+    total += w;
+    cdf.push_back(total);
+    terms.push_back(term);
+  }
+  if (!(total > 0.0f)) return;
+  const int N = q.light_samples;
+  Slot& s = slots.emplace_back();
+  s.divisor = static_cast<float>(N);
+  PixelSampler::Pair u_pick = q.sampler.pair(dim::light_pick(q.bounce));
+  for (int j = 0; j < N; ++j) {
+    const uint32_t index = q.sample * static_cast<uint32_t>(N) + static_cast<uint32_t>(j);
+    float x = u_pick(index).x * total;
+    size_t k = static_cast<size_t>(std::upper_bound(cdf.begin(), cdf.end(), x) - cdf.begin());
+    if (k >= cdf.size()) k = cdf.size() - 1;
+    while (k > 0 && cdf[k] == cdf[k - 1]) --k;  // never a light of weight 0
+    const float pk = (cdf[k] - (k > 0 ? cdf[k - 1] : 0.0f)) / total;
+    if (!(pk > 0.0f)) continue;
+    const int i = lights[k];
+    const scene::PointLight& l = ctx.scene.source.lights[i];
+    const float r = ctx.lights.emitter_radius[i];
+    const glm::vec3 origin = offset_origin(sp, l.position - p);
+    if (o.shadows == Shadows::Hard) {
+      glm::vec3 to = l.position - origin;
+      float d = glm::length(to);
+      if (d <= r)
+        s.acc += terms[k] / pk;
+      else
+        batch.add(origin, to / d, d - r, &s.acc, terms[k] / pk);
+      continue;
+    }
+    SphereView view(p, l.position, r, o.light_sampling);
+    SphereSample y = view.sample(q.sampler.pair(dim::light(static_cast<uint32_t>(i), q.bounce))(index));
+    if (!(y.weight > 0.0f)) continue;
+    glm::vec3 value = o.area_mode == AreaMode::SoftShadow
+                          ? terms[k] * (y.weight / pk)
+                          : sample_term(l, o.attenuation, q.colors, y.distance, y.wi, n) * (y.weight / pk);
+    if (!is_zero(value)) batch.add(origin, y.wi, y.distance * (1.0f - 1e-4f), &s.acc, value);
+  }
+}
+
 }  // namespace
 
 glm::vec3 direct_lit(const RenderContext& ctx, const DirectQuery& q, RayCounters& rays) {
@@ -131,8 +215,11 @@ glm::vec3 direct_lit(const RenderContext& ctx, const DirectQuery& q, RayCounters
   } else {
     lit = scene::base_lighting(env, q.colors, sp.normal, ctx.sun_direction);
   }
-  for (int i : lights)
-    queue_light(ctx, q, i, offset_origin(sp, ctx.scene.source.lights[i].position - sp.position), batch, slots);
+  if (ctx.opt.light_pick == LightPick::One && !q.mis)
+    pick_lights(ctx, q, lights, batch, slots);
+  else
+    for (int i : lights)
+      queue_light(ctx, q, i, offset_origin(sp, ctx.scene.source.lights[i].position - sp.position), batch, slots);
   batch.flush();
   rays.shadow += batch.cast();
   for (const Slot& s : slots) lit += s.value();

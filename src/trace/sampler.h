@@ -96,6 +96,8 @@ constexpr uint32_t kPixel = 1;
 constexpr uint32_t kBsdf = 2;  // + 16 * bounce
 inline uint32_t light(uint32_t light_index, uint32_t bounce) { return 0x1000u + light_index * 16u + bounce; }
 inline uint32_t bsdf(uint32_t bounce) { return kBsdf + 16u * bounce; }
+// Which light a shadow ray goes to (TraceOptions::light_pick One).
+inline uint32_t light_pick(uint32_t bounce) { return 3u + 16u * bounce; }
 }  // namespace dim
 
 // The stream of one pixel. Copyable and tiny; make one per pixel.

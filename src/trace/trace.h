@@ -65,13 +65,20 @@ namespace lx::trace {
 
 enum class Shadows { None, Hard, Soft };
 enum class AreaMode { Area, SoftShadow };
+// Which lights a pixel sample's shadow rays go to: Every light within reach
+// gets light_samples rays; One: light_samples rays in all, each to one light
+// drawn in proportion to its unshadowed light at the point (direct.cpp's
+// pick_lights). Same mean; One costs a few rays however many lights reach.
+enum class LightPick { Every, One };
 
 std::string_view shadows_name(Shadows s);              // "none", "hard", "soft"
 std::string_view area_mode_name(AreaMode m);           // "area", "soft-shadow"
+std::string_view light_pick_name(LightPick p);         // "every", "one"
 std::string_view light_sampling_name(LightSampling s); // "cone", "uniform-area"
 std::string_view sequence_name(SampleSequence s);      // "sobol", "sobol-owen", "random"
 std::optional<Shadows> parse_shadows(std::string_view s);
 std::optional<AreaMode> parse_area_mode(std::string_view s);
+std::optional<LightPick> parse_light_pick(std::string_view s);
 std::optional<LightSampling> parse_light_sampling(std::string_view s);
 std::optional<SampleSequence> parse_sequence(std::string_view s);
 
@@ -83,6 +90,9 @@ struct TraceOptions {
   uint64_t seed = 0;
   Shadows shadows = Shadows::Soft;
   AreaMode area_mode = AreaMode::Area;
+  // Soft and hard shadows at the first hit (and at bounce vertices without
+  // MIS); bounce vertices that share light with MIS keep Every.
+  LightPick light_pick = LightPick::Every;
   LightSampling light_sampling = LightSampling::Cone;
   SampleSequence sequence = SampleSequence::Sobol;
   std::optional<float> light_size;  // emitter radius for every light, overriding PointLight::emitter_radius

@@ -144,6 +144,7 @@ std::string_view shadows_name(Shadows s) {
   return "soft";
 }
 std::string_view area_mode_name(AreaMode m) { return m == AreaMode::Area ? "area" : "soft-shadow"; }
+std::string_view light_pick_name(LightPick p) { return p == LightPick::Every ? "every" : "one"; }
 std::string_view light_sampling_name(LightSampling s) { return s == LightSampling::Cone ? "cone" : "uniform-area"; }
 std::string_view sequence_name(SampleSequence s) {
   switch (s) {
@@ -162,6 +163,11 @@ std::optional<Shadows> parse_shadows(std::string_view s) {
 std::optional<AreaMode> parse_area_mode(std::string_view s) {
   for (AreaMode v : {AreaMode::Area, AreaMode::SoftShadow})
     if (s == area_mode_name(v)) return v;
+  return std::nullopt;
+}
+std::optional<LightPick> parse_light_pick(std::string_view s) {
+  for (LightPick v : {LightPick::Every, LightPick::One})
+    if (s == light_pick_name(v)) return v;
   return std::nullopt;
 }
 std::optional<LightSampling> parse_light_sampling(std::string_view s) {

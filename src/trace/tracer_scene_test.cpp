@@ -235,6 +235,9 @@ TEST(TracerScene, OptionsAndCameraAreChecked) {
   bad([](TraceOptions&, scene::Camera& c) { c.far_plane = c.near_plane; });
   EXPECT_EQ(parse_shadows("soft"), Shadows::Soft);
   EXPECT_EQ(parse_area_mode("soft-shadow"), AreaMode::SoftShadow);
+  EXPECT_EQ(parse_light_pick("one"), LightPick::One);
+  EXPECT_EQ(light_pick_name(LightPick::Every), "every");
+  EXPECT_FALSE(parse_light_pick("all"));
   EXPECT_EQ(parse_light_sampling("uniform-area"), LightSampling::UniformArea);
   EXPECT_EQ(parse_sequence("random"), SampleSequence::Random);
   EXPECT_EQ(parse_sequence("sobol-owen"), SampleSequence::SobolOwen);
