@@ -339,10 +339,11 @@ def scene(args):
     # lxengine's ladders: lx_l<LS>_s<SPP>.json/.exr (+ .wall: the process's wall seconds).
     ladders = {}
     for name in sorted(os.listdir(d)):
-        mt = re.fullmatch(r"lx_l(\d+)_s(\d+)\.json", name)
+        mt = re.fullmatch(r"lx_l(\d+)(one)?_s(\d+)\.json", name)
         if not mt:
             continue
-        ls, spp = int(mt.group(1)), int(mt.group(2))
+        ls, spp = int(mt.group(1)), int(mt.group(3))
+        key = f"{ls} one" if mt.group(2) else str(ls)
         with open(os.path.join(d, name)) as f:
             js = json.load(f)
         wall = None
@@ -352,18 +353,18 @@ def scene(args):
                 wall = float(f.read().strip())
         x = read_exr(os.path.join(d, name[:-5] + ".exr"))
         e, raw = rmse_rel(x, lR, l_noise, lit, m)
-        ladders.setdefault(ls, []).append({"spp": spp, "light_samples": ls, "seconds": js["trace"]["seconds"],
+        ladders.setdefault(key, []).append({"spp": spp, "light_samples": ls, "light_pick": "one" if mt.group(2) else "every", "seconds": js["trace"]["seconds"],
                                            "wall_s": wall, "rmse_rel": e, "rmse_raw_rel": raw,
                                            "shadow_rays": js["trace"].get("shadow_rays"),
                                            "rays_per_second": js["trace"].get("rays_per_second")})
     lx = {"ladders": {}, "best": None}
-    for ls, pts in sorted(ladders.items()):
+    for ls, pts in sorted(ladders.items(), key=lambda kv: ladder_order(kv[0])):
         pts.sort(key=lambda p: p["spp"])
         t, how = time_to([(p["seconds"], p["rmse_rel"]) for p in pts], target)
         also = {f"{x:g}": time_to([(p["seconds"], p["rmse_rel"]) for p in pts], x) for x in args.also}
-        lx["ladders"][str(ls)] = {"points": pts, "time_to_target": t, "how": how, "also": also}
+        lx["ladders"][ls] = {"points": pts, "time_to_target": t, "how": how, "also": also}
         if t is not None and (lx["best"] is None or t < lx["ladders"][lx["best"]]["time_to_target"]):
-            lx["best"] = str(ls)
+            lx["best"] = ls
     cyl = []
     for name, e in renders.items():
         if not name.startswith("s"):
@@ -409,7 +410,7 @@ def scene(args):
           f"lx {s['ref_rmse_rel']['lx'] * 100:.2f}%, Cycles {s['ref_rmse_rel']['cycles'] * 100:.2f}%): "
           f"{'agree' if s['pass'] else 'DISAGREE'} (tolerance: 4x4 MAD <= {args.tol_mad4 * 100:.0f}% of the mean lit value)")
     for ls, lad in lx["ladders"].items():
-        print(f"  lx --light-samples {ls}: " + ", ".join(
+        print(f"  lx {ladder_label(ls)}: " + ", ".join(
             f"{p['spp']} spp {p['seconds']:.3f} s {p['rmse_rel'] * 100:.2f}%" for p in lad["points"])
             + f" -> {target * 100:g}% at {fmt_s(lad['time_to_target'])} ({lad['how']})")
     print("  cycles: " + ", ".join(f"{p['samples']} spp {p['seconds']:.3f} s {p['rmse_rel'] * 100:.2f}%" for p in cyl)
@@ -423,6 +424,20 @@ def scene(args):
             print(f"  to {float(k) * 100:g}%: lx {fmt_s(v['lx'][0])} ({v['lx'][1]}), cycles {fmt_s(v['cycles'][0])} "
                   f"({v['cycles'][1]}): {v['ratio']:.3f}")
     return 0
+
+
+def ladder_order(key):
+    """Ladder keys: "<light samples>" (--light-pick every) or "<light samples> one"."""
+    parts = key.split()
+    return ("one" in parts, int(parts[0]))
+
+
+def ladder_label(key):
+    if not key:
+        return "n/a"
+    ls = key.split()[0]
+    text = f"{ls} light sample{'s' if ls != '1' else ''}"
+    return text + (" to one drawn light" if key.endswith("one") else " per light")
 
 
 def fmt_s(t):
@@ -473,7 +488,7 @@ def report(args):
         row = (f"| {r['scene']} | {r.get('width')}x{r.get('height')} | {r.get('threads')} | "
                f"{a['lit_fraction'] * 100:.0f}% | {a['mean_ratio']:.3f} | {a['mad_rel'] * 100:.1f}% "
                f"({a['mad4_rel'] * 100:.1f}%) | {'yes' if a['pass'] else '**no**'} | "
-               f"{best} light sample{'s' if best != '1' else ''} | "
+               f"{ladder_label(best)} | "
                f"{fmt_s(lb.get('time_to_target'))}{star(lb.get('how'))} | "
                f"{fmt_s(r['cycles']['time_to_target'])}{star(r['cycles']['how'])} | "
                + (f"{r['ratio']:.2f} |" if r["ratio"] else "n/a |"))
@@ -504,7 +519,7 @@ def report(args):
             f"{fmt_s(sync)} | {fmt_s(lxo)} | " + " + ".join(f"{v['samples']} spp {fmt_s(v['seconds'])}" for v in refs.values())
             + f" | {r.get('lx_ref', '')} | " + "; ".join(
                 f"ls {ls}: spp " + ",".join(str(p["spp"]) for p in lad["points"])
-                for ls, lad in sorted(r["lx"]["ladders"].items(), key=lambda kv: int(kv[0]))) + " |")
+                for ls, lad in sorted(r["lx"]["ladders"].items(), key=lambda kv: ladder_order(kv[0]))) + " |")
     text = "\n".join(lines) + "\n"
     print(text)
     if args.md:
@@ -525,12 +540,12 @@ def plot(results, path):
     for i, r in enumerate(results):
         ax = fig.add_subplot(gs[0, 3 * i:3 * i + 3])
         target = r["target_rmse_rel"]
-        for ls, lad in sorted(r["lx"]["ladders"].items(), key=lambda kv: int(kv[0])):
+        for ls, lad in sorted(r["lx"]["ladders"].items(), key=lambda kv: ladder_order(kv[0])):
             pts = lad["points"]
             best = ls == r["lx"]["best"]
-            ax.loglog([p["seconds"] for p in pts], [p["rmse_rel"] * 100 for p in pts], "o-",
+            ax.loglog([p["seconds"] for p in pts], [p["rmse_rel"] * 100 for p in pts], "o-" if "one" in ls else "o--",
                       color="tab:blue", alpha=1.0 if best else 0.35, lw=2 if best else 1, ms=3,
-                      label=f"lxengine, {ls} light sample{'s' if ls != '1' else ''}" + (" (best)" if best else ""))
+                      label=f"lxengine, {ladder_label(ls)}" + (" (best)" if best else ""))
         cy = r["cycles"]["ladder"]
         ax.loglog([p["seconds"] for p in cy], [p["rmse_rel"] * 100 for p in cy], "s-", color="tab:orange", lw=2, ms=3,
                   label="Cycles (Blender " + str(r["cycles"].get("blender")) + ")")

@@ -27,7 +27,7 @@
 #   LX_BENCH_WAIT         seconds to wait for a quiet machine (load < 0.7) [900]
 #   LX_BENCH_DOCS=1       also copy the plot to docs/cycles_rmse.png
 #   LX_BENCH_QUICK=1      a short run (small ladders and references) to try the pipeline
-#   LX_BENCH_LX_REF_SPP, LX_BENCH_LX_REF_LS, LX_BENCH_LX_LADDER_{1,4,16},
+#   LX_BENCH_LX_REF_SPP, LX_BENCH_LX_REF_LS, LX_BENCH_LX_LADDER_{1,4,16}, LX_BENCH_LX_LADDER_ONE_{1,4},
 #   LX_BENCH_CY_REF, LX_BENCH_CY_LADDER   the sample counts (see below)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -54,12 +54,16 @@ LX_REF_LS=${LX_BENCH_LX_REF_LS:-2}
 LX_LADDER_1=${LX_BENCH_LX_LADDER_1:-"4 8 16 32 64 128 256 512"}
 LX_LADDER_4=${LX_BENCH_LX_LADDER_4:-"2 4 8 16 32 64 128"}
 LX_LADDER_16=${LX_BENCH_LX_LADDER_16:-"1 2 4 8 16"}
+# --light-pick one: the light samples go to lights drawn by their light at
+# the point, not to each light.
+LX_LADDER_ONE_1=${LX_BENCH_LX_LADDER_ONE_1:-"4 8 16 32 64 128 256 512 1024"}
+LX_LADDER_ONE_4=${LX_BENCH_LX_LADDER_ONE_4:-"2 4 8 16 32 64 128 256"}
 CY_REF=${LX_BENCH_CY_REF:-4096}
 CY_LADDER=${LX_BENCH_CY_LADDER:-"8 16 32 64 128 256 512 1024"}
 if [ -n "${LX_BENCH_QUICK:-}" ]; then
   LX_REF_SPP=32 LX_REF_LS=4
   # shellcheck disable=SC2034  # read as ${!var} below
-  LX_LADDER_1="4 16" LX_LADDER_4="2 8" LX_LADDER_16="1 4"
+  LX_LADDER_1="4 16" LX_LADDER_4="2 8" LX_LADDER_16="1 4" LX_LADDER_ONE_1="4 16" LX_LADDER_ONE_4="2 8"
   CY_REF=128 CY_LADDER="8 32"
 fi
 
@@ -168,6 +172,12 @@ run_scene() { # key
     local var=LX_LADDER_$ls
     for spp in ${!var}; do
       lx_trace "lx_l${ls}_s${spp}" "$spp" "$ls" 1
+    done
+  done
+  for ls in 1 4; do
+    local var=LX_LADDER_ONE_$ls
+    for spp in ${!var}; do
+      lx_trace "lx_l${ls}one_s${spp}" "$spp" "$ls" 1 --light-pick one
     done
   done
   say "$LABEL: lxengine ladders in $(took "$t") s"
