@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <span>
 #include <limits>
+#include <span>
 #include <vector>
 
+#include "trace/clones.h"
 #include "trace/shadow_batch.h"
 
 namespace lx::trace {
@@ -180,6 +181,7 @@ void pick_lights(const RenderContext& ctx, const DirectQuery& q, std::span<const
 
 }  // namespace
 
+LX_AVX2_CLONE
 glm::vec3 direct_lit(const RenderContext& ctx, const DirectQuery& q, RayCounters& rays) {
   const scene::Environment& env = ctx.scene.source.environment;
   const SurfacePoint& sp = q.sp;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "trace/clones.h"
 #include "trace/direct.h"
 #include "trace/light_sum.h"
 #include "trace/sphere_light.h"
@@ -197,6 +198,7 @@ namespace {
 constexpr int kLanes = 16;
 
 // resolve_camera_packet for at most kLanes lanes.
+LX_AVX2_CLONE
 void resolve_lanes(const RenderContext& ctx, const Tracer::Ray* rays, const Hit* first, int count,
                    const PixelSampler* samplers, uint32_t sample, glm::vec3* out, RayCounters& counters) {
   // Left uninitialised (surface.h): surface_point and surface_look write

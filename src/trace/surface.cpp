@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "trace/clones.h"
+
 namespace lx::trace {
 
 namespace {
@@ -80,6 +82,7 @@ float texture_lod(const TrianglePoint& tri, float area_scale, const Texture& tex
   return lod_from_corners(c, tri, area_scale, tex, footprint);
 }
 
+LX_AVX2_CLONE
 glm::vec4 base_color(const MaterialInfo& m, const TrianglePoint& tri, float area_scale, float footprint,
                      float diffuse_alpha) {
   using scene::TextureSlot;
@@ -113,6 +116,7 @@ float hit_alpha(const MaterialInfo& m, const TrianglePoint& tri, float area_scal
   return base_color(m, tri, area_scale, footprint, colors.alpha).a;
 }
 
+LX_AVX2_CLONE
 void surface_point_begin(SurfacePoint& sp, const TraceScene& s, unsigned instance, unsigned prim, float u, float v) {
   sp.instance = instance;
   sp.inst = &s.instances[instance];
@@ -135,6 +139,7 @@ void surface_point_begin(SurfacePoint& sp, const TraceScene& s, unsigned instanc
   }
 }
 
+LX_AVX2_CLONE
 void surface_point_end(SurfacePoint& sp, const glm::vec3& ray_dir, float cone_width_at_hit) {
   glm::vec3 ng = sp.geo_normal;
   float len2 = glm::dot(ng, ng);
@@ -185,6 +190,7 @@ SurfaceLook surface_look(const SurfacePoint& sp) {
   return look;
 }
 
+LX_AVX2_CLONE
 void surface_look(SurfaceLook& look, const SurfacePoint& sp) {
   look.glow = glm::vec3(0.0f);
   const MaterialInfo& m = *sp.material;

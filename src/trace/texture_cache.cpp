@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/error.h"
+#include "trace/clones.h"
 
 namespace lx::trace {
 
@@ -148,6 +149,7 @@ Texture placeholder_texture() {
   return t;
 }
 
+LX_AVX2_CLONE
 glm::vec4 sample_texture(const Texture& t, glm::vec2 uv, float lod, const scene::TextureBinding& b) {
   uv = {reduce(uv.x, b.wrap_s), reduce(uv.y, b.wrap_t)};
   if (!b.mipmaps || t.levels.size() == 1 || !(lod > 0.0f)) {
