@@ -193,6 +193,12 @@ run from its build folder uses the sample/ folder there, and an installed one
 .B XDG_CACHE_HOME
 Where the sample data goes, as above; when unset,
 .IR $HOME/.cache/lxengine/sample .
+.TP
+.B LX_EMBREE_CONFIG
+A device configuration the ray tracer passes to Embree, as Embree's own configuration string (for
+example
+.BR isa=avx2 ,
+to run the kernels a CPU without AVX\-512 runs, for benchmarks). Unset: Embree's defaults.
 .SH FILES
 .TP
 .I ~/.config/openmw/openmw.cfg
