@@ -21,6 +21,14 @@ float power_heuristic(float a, float b) {
   return a2 + b2 > 0.0f ? a2 / (a2 + b2) : 0.0f;
 }
 
+// AreaMode::Area: whether some point of the light's sphere (radius r) is
+// within the light's reach of p and above the horizon of n. Both samplers
+// cull with it, so that they sum over the same lights.
+bool area_reaches(const TraceOptions& o, const scene::PointLight& l, float r, const glm::vec3& p, const glm::vec3& n) {
+  glm::vec3 to_c = l.position - p;
+  return glm::length(to_c) - r < scene::influence_radius(o.attenuation, l.radius) && glm::dot(n, to_c) > -r;
+}
+
 // One light's share of lit, gathered while its shadow rays are in flight:
 // Sum gives acc / divisor, Fraction gives term * (acc.x / divisor).
 struct Slot {
@@ -77,12 +85,7 @@ void queue_light(const RenderContext& ctx, const DirectQuery& q, int index, cons
     return;
   }
 
-  // Area: nothing to do when no point of the sphere is within reach or
-  // above the horizon.
-  glm::vec3 to_c = l.position - p;
-  float d = glm::length(to_c);
-  if (d - r >= scene::influence_radius(o.attenuation, l.radius)) return;
-  if (glm::dot(n, to_c) <= -r) return;
+  if (!area_reaches(o, l, r, p, n)) return;
   Slot& s = slots.emplace_back();
   s.divisor = static_cast<float>(N);
   SphereView view(p, l.position, r, o.light_sampling);
@@ -130,9 +133,9 @@ void pick_lights(const RenderContext& ctx, const DirectQuery& q, std::span<const
       term = scene::light_term(l, o.attenuation, q.colors, l.position, p, n);
       w = std::abs(luminance(term));
     } else {
-      glm::vec3 to_c = l.position - p;
-      float d = glm::length(to_c);
-      if (d - r < scene::influence_radius(o.attenuation, l.radius) && glm::dot(n, to_c) > -r) {
+      if (area_reaches(o, l, r, p, n)) {
+        glm::vec3 to_c = l.position - p;
+        float d = glm::length(to_c);
         float att = scene::attenuation(o.attenuation, l.radius, std::max(d - r, 1e-3f));
         float cos_floor = d > r ? std::max(glm::dot(n, to_c) / d, r / d) : 1.0f;
         w = std::abs(luminance(att * cos_floor * l.color * q.colors.diffuse));
