@@ -9,48 +9,24 @@ namespace lx::trace {
 
 namespace {
 
-glm::vec2 uv_of(const TrianglePoint& tri, int set, glm::vec2* corners) {
+// A binding naming a set the mesh lacks falls back to set 0; -1: the mesh
+// has none.
+int uv_set_of(const TrianglePoint& tri, int set) {
   int n = tri.info->uv_sets;
-  if (n == 0) {
-    if (corners) corners[0] = corners[1] = corners[2] = glm::vec2(0.0f);
-    return glm::vec2(0.0f);
-  }
-  // A binding naming a set the mesh lacks falls back to set 0.
-  const auto& uv = tri.mesh->uvs[(set >= 0 && set < n) ? set : 0];
-  if (corners) {
-    corners[0] = uv[tri.i0];
-    corners[1] = uv[tri.i1];
-    corners[2] = uv[tri.i2];
-  }
-  return tri.lerp(uv);
-}
-
-// The corners' UVs as uv_of gives them.
-float lod_from_corners(const glm::vec2* c, const TrianglePoint& tri, float area_scale, const Texture& tex,
-                       float footprint) {
-  glm::vec2 e1 = c[1] - c[0], e2 = c[2] - c[0];
-  const Texture::Level& top = tex.levels.front();
-  float texel_area2 = std::abs(e1.x * e2.y - e1.y * e2.x) * static_cast<float>(top.width) * top.height;
-  float world_area2 = tri.mesh_area2() * area_scale;
-  if (!(texel_area2 > 0.0f) || !(world_area2 > 0.0f) || !(footprint > 0.0f)) return 0.0f;
-  // Texels per world unit times the footprint (Akenine-Moeller et al.,
-  // "Texture Level of Detail Strategies for Real-Time Ray Tracing", 2019).
-  // log2(footprint) + 0.5 log2(texel_area2 / world_area2), with one log2.
-  return 0.5f * std::log2(footprint * footprint * (texel_area2 / world_area2));
+  return n == 0 ? -1 : (set >= 0 && set < n) ? set : 0;
 }
 
 bool bound(const MaterialInfo& m, scene::TextureSlot slot) { return m.textures[static_cast<size_t>(slot)] != nullptr; }
 
-// The texture in `slot`, which must be bound, at the point. One fetch of
-// the corners' UVs serves both the lookup and its level of detail.
-glm::vec4 sample_bound(const MaterialInfo& m, scene::TextureSlot slot, const TrianglePoint& tri, float area_scale,
-                       float footprint) {
-  const Texture& t = *m.textures[static_cast<size_t>(slot)];
+// The texture in `slot`, which must be bound, at the point. Without UVs
+// every lane reads texel (0, 0) of the top level.
+glm::vec4 sample_bound(const MaterialInfo& m, scene::TextureSlot slot, const TrianglePoint& tri, float lod_base) {
+  const auto i = static_cast<size_t>(slot);
   const scene::TextureBinding& b = m.material.slot(slot);
-  glm::vec2 c[3];
-  glm::vec2 uv = uv_of(tri, b.uv_set, c);
-  float lod = b.mipmaps ? lod_from_corners(c, tri, area_scale, t, footprint) : 0.0f;
-  return sample_texture(t, uv, lod, b);
+  int set = uv_set_of(tri, b.uv_set);
+  if (set < 0) return sample_texture(*m.textures[i], glm::vec2(0.0f), 0.0f, b);
+  float lod = b.mipmaps ? lod_base + tri.info->uv_lod[static_cast<size_t>(set)][tri.prim] + m.texel_lod[i] : 0.0f;
+  return sample_texture(*m.textures[i], tri.lerp(tri.mesh->uvs[static_cast<size_t>(set)]), lod, b);
 }
 
 }  // namespace
@@ -58,6 +34,7 @@ glm::vec4 sample_bound(const MaterialInfo& m, scene::TextureSlot slot, const Tri
 void triangle_point(TrianglePoint& t, const MeshInfo& info, unsigned prim, float u, float v) {
   t.info = &info;
   t.mesh = info.mesh;
+  t.prim = prim;
   const scene::Mesh& mesh = *info.mesh;
   size_t k = static_cast<size_t>(prim) * 3;
   t.i0 = mesh.indices[k];
@@ -76,20 +53,41 @@ TrianglePoint triangle_point(const MeshInfo& info, unsigned prim, float u, float
   return t;
 }
 
-float texture_lod(const TrianglePoint& tri, float area_scale, const Texture& tex, int uv_set, float footprint) {
-  glm::vec2 c[3];
-  uv_of(tri, uv_set, c);
-  return lod_from_corners(c, tri, area_scale, tex, footprint);
+void fill_uv_lod(MeshInfo& info) {
+  const scene::Mesh& mesh = *info.mesh;
+  const size_t nt = mesh.indices.size() / 3, nv = mesh.positions.size();
+  info.uv_lod.assign(static_cast<size_t>(info.uv_sets), std::vector<float>(nt, std::nanf("")));
+  for (size_t t = 0; t < nt; ++t) {
+    uint32_t a = mesh.indices[3 * t], b = mesh.indices[3 * t + 1], c = mesh.indices[3 * t + 2];
+    if (a >= nv || b >= nv || c >= nv) continue;  // never hit (trace_scene.cpp)
+    const glm::vec3& p0 = mesh.positions[a];
+    float mesh_area2 = glm::length(glm::cross(mesh.positions[b] - p0, mesh.positions[c] - p0));
+    for (int s = 0; s < info.uv_sets; ++s) {
+      const auto& uv = mesh.uvs[static_cast<size_t>(s)];
+      glm::vec2 e1 = uv[b] - uv[a], e2 = uv[c] - uv[a];
+      float uv_area2 = std::abs(e1.x * e2.y - e1.y * e2.x);
+      float ratio = uv_area2 / mesh_area2;
+      if (uv_area2 > 0.0f && mesh_area2 > 0.0f && std::isfinite(ratio) && ratio > 0.0f)
+        info.uv_lod[static_cast<size_t>(s)][t] = 0.5f * std::log2(ratio);
+    }
+  }
+}
+
+float texture_lod(const TrianglePoint& tri, float lod_scale, const MaterialInfo& m, scene::TextureSlot slot,
+                  float footprint) {
+  int set = uv_set_of(tri, m.material.slot(slot).uv_set);
+  if (set < 0) return 0.0f;
+  return lod_log2(footprint) + lod_scale + tri.info->uv_lod[static_cast<size_t>(set)][tri.prim] +
+         m.texel_lod[static_cast<size_t>(slot)];
 }
 
 LX_AVX2_CLONE
-glm::vec4 base_color(const MaterialInfo& m, const TrianglePoint& tri, float area_scale, float footprint,
-                     float diffuse_alpha) {
+glm::vec4 base_color(const MaterialInfo& m, const TrianglePoint& tri, float lod_base, float diffuse_alpha) {
   using scene::TextureSlot;
   glm::vec4 c(1.0f);
-  if (bound(m, TextureSlot::Base)) c = sample_bound(m, TextureSlot::Base, tri, area_scale, footprint);
+  if (bound(m, TextureSlot::Base)) c = sample_bound(m, TextureSlot::Base, tri, lod_base);
   c.a *= diffuse_alpha;
-  if (bound(m, TextureSlot::Dark)) c *= sample_bound(m, TextureSlot::Dark, tri, area_scale, footprint);
+  if (bound(m, TextureSlot::Dark)) c *= sample_bound(m, TextureSlot::Dark, tri, lod_base);
   return c;
 }
 
@@ -108,12 +106,12 @@ bool alpha_test_passes(scene::CompareFunc f, float a, float ref) {
   return true;
 }
 
-float hit_alpha(const MaterialInfo& m, const TrianglePoint& tri, float area_scale, float footprint) {
+float hit_alpha(const MaterialInfo& m, const TrianglePoint& tri, float lod_base) {
   glm::vec4 vc(1.0f);
   bool has_vc = tri.info->colors;
   if (has_vc) vc = tri.lerp(tri.mesh->colors);
   scene::SurfaceColors colors = scene::surface_colors(m.material, has_vc ? &vc : nullptr);
-  return base_color(m, tri, area_scale, footprint, colors.alpha).a;
+  return base_color(m, tri, lod_base, colors.alpha).a;
 }
 
 LX_AVX2_CLONE
@@ -199,19 +197,19 @@ void surface_look(SurfaceLook& look, const SurfacePoint& sp) {
     look.color = glm::vec4(1.0f, 1.0f, 1.0f, look.colors.alpha);  // what base_color gives without textures
     return;
   }
-  float scale = sp.inst->area_scale;
-  look.color = base_color(m, sp.tri, scale, sp.footprint, look.colors.alpha);
+  const float lod_base = lod_log2(sp.footprint) + sp.inst->lod_scale;
+  look.color = base_color(m, sp.tri, lod_base, look.colors.alpha);
   using scene::TextureSlot;
   if (bound(m, TextureSlot::Detail)) {
-    glm::vec4 detail = sample_bound(m, TextureSlot::Detail, sp.tri, scale, sp.footprint);
+    glm::vec4 detail = sample_bound(m, TextureSlot::Detail, sp.tri, lod_base);
     look.color = glm::vec4(glm::vec3(look.color) * glm::vec3(detail) * 2.0f, look.color.a);
   }
   for (TextureSlot d : {TextureSlot::Decal0, TextureSlot::Decal1, TextureSlot::Decal2, TextureSlot::Decal3})
     if (bound(m, d)) {
-      glm::vec4 decal = sample_bound(m, d, sp.tri, scale, sp.footprint);
+      glm::vec4 decal = sample_bound(m, d, sp.tri, lod_base);
       look.color = glm::vec4(glm::mix(glm::vec3(look.color), glm::vec3(decal), decal.a), look.color.a);
     }
-  if (bound(m, TextureSlot::Glow)) look.glow = glm::vec3(sample_bound(m, TextureSlot::Glow, sp.tri, scale, sp.footprint));
+  if (bound(m, TextureSlot::Glow)) look.glow = glm::vec3(sample_bound(m, TextureSlot::Glow, sp.tri, lod_base));
 }
 
 }  // namespace lx::trace

@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
 
 #include <glm/glm.hpp>
@@ -33,6 +34,7 @@ namespace lx::trace {
 struct TrianglePoint {
   const MeshInfo* info;
   const scene::Mesh* mesh;
+  uint32_t prim;
   uint32_t i0, i1, i2;
   float b0, b1, b2;
   glm::vec3 mesh_normal;  // cross(p1 - p0, p2 - p0) in mesh space, as wound
@@ -85,18 +87,55 @@ void surface_point_end(SurfacePoint& sp, const glm::vec3& ray_dir, float cone_wi
 // rays leaving it.
 glm::vec3 offset_origin(const SurfacePoint& sp, const glm::vec3& towards);
 
-// Level of detail for one texture: log2(texels per footprint).
-float texture_lod(const TrianglePoint& tri, float area_scale, const Texture& tex, int uv_set, float footprint);
+// Texture level of detail, log2(texels per footprint) (Akenine-Moeller et
+// al., "Texture Level of Detail Strategies for Real-Time Ray Tracing",
+// 2019), as a sum of logarithms that each belong to one thing:
+//
+//   lod = log2(footprint) + InstanceInfo::lod_scale     the hit's `lod_base`
+//       + MeshInfo::uv_lod[set][triangle]                UV units per mesh unit
+//       + MaterialInfo::texel_lod[slot]                  texels per UV unit
+//
+// so that a hit computes one logarithm, and the per-triangle part (a cross
+// product, a square root, a division and a logarithm at every textured hit,
+// a sixth of the shading instructions of the sample hall's primary rays) is
+// computed once, when the scene is built. A triangle whose UV or mesh area
+// is zero or not finite has NaN there, which sample_texture takes as level 0.
+void fill_uv_lod(MeshInfo& info);
 
-// Steps 1 and 2 (base with diffuse alpha, dark map).
-glm::vec4 base_color(const MaterialInfo& m, const TrianglePoint& tri, float area_scale, float footprint,
-                     float diffuse_alpha);
+// log2 for levels of detail, within 2e-5 of std::log2 on normal floats:
+// the exponent's bits and a least-squares polynomial in the mantissa. Inline:
+// libm's log2f is a call through the PLT. Zero, denormals, infinities and
+// NaN go to std::log2.
+inline float lod_log2(float x) {
+  if (!(x >= 1.17549435e-38f) || !(x <= 3.40282347e38f)) return std::log2(x);
+  uint32_t bits;
+  std::memcpy(&bits, &x, 4);
+  float e = static_cast<float>(static_cast<int>(bits >> 23) - 127);
+  uint32_t mbits = (bits & 0x007fffffu) | 0x3f800000u;
+  float m;
+  std::memcpy(&m, &mbits, 4);
+  float t = m - 1.0f;  // log2(1 + t) for t in [0, 1)
+  float p = 0.045265503f;
+  p = p * t - 0.19351040f;
+  p = p * t + 0.41524097f;
+  p = p * t - 0.70886385f;
+  p = p * t + 1.4418797f;
+  return e + p * t;
+}
+
+// The level of detail of one texture at a hit (the sum above), for the
+// instance whose placement gives `lod_scale`.
+float texture_lod(const TrianglePoint& tri, float lod_scale, const MaterialInfo& m, scene::TextureSlot slot,
+                  float footprint);
+
+// Steps 1 and 2 (base with diffuse alpha, dark map). `lod_base` as above.
+glm::vec4 base_color(const MaterialInfo& m, const TrianglePoint& tri, float lod_base, float diffuse_alpha);
 
 bool alpha_test_passes(scene::CompareFunc f, float alpha, float threshold);
 
 // What the alpha test sees at a hit: computed by the filters without a
 // full SurfacePoint. `footprint` as in SurfacePoint.
-float hit_alpha(const MaterialInfo& m, const TrianglePoint& tri, float area_scale, float footprint);
+float hit_alpha(const MaterialInfo& m, const TrianglePoint& tri, float lod_base);
 
 struct SurfaceLook {
   scene::SurfaceColors colors;

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "core/error.h"
 #include "trace/surface.h"
 
@@ -89,17 +92,38 @@ TEST(Texture, LevelOfDetailPicksAndBlendsLevels) {
 TEST(Texture, LodFollowsTexelsPerFootprint) {
   // A 1x1 unit quad carrying a 256x256 texture: 256 texels per unit.
   scene::Mesh m;
-  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-  m.uvs = {{{0, 0}, {1, 0}, {0, 1}}};
-  m.indices = {0, 1, 2};
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 0}, {2, 0, 0}, {0, 1, 0}, {0, 0, 0}};
+  m.uvs = {{{0, 0}, {1, 0}, {0, 1}, {0, 0}, {1, 0}, {0, 1}, {0, 0}}};
+  m.indices = {0, 1, 2, 3, 4, 5, 0, 1, 6};  // the second is twice as wide, the third has no area
   MeshInfo info{&m, 1, false, false};
-  TrianglePoint tri = triangle_point(info, 0, 0.2f, 0.2f);
+  fill_uv_lod(info);
   Texture t;
   t.levels.push_back({256, 256, std::vector<uint8_t>(256 * 256 * 4)});
-  EXPECT_NEAR(texture_lod(tri, 1.0f, t, 0, 1.0f / 256.0f), 0.0f, 1e-4f);
-  EXPECT_NEAR(texture_lod(tri, 1.0f, t, 0, 4.0f / 256.0f), 2.0f, 1e-4f);
-  // A placement scaled by 2 (area by 4) halves texel density.
-  EXPECT_NEAR(texture_lod(tri, 4.0f, t, 0, 4.0f / 256.0f), 1.0f, 1e-4f);
+  MaterialInfo mat;
+  mat.textures[0] = &t;
+  mat.texel_lod[0] = 8.0f;  // 0.5 log2(256 x 256), as TraceScene sets it
+  const auto base = scene::TextureSlot::Base;
+  TrianglePoint tri = triangle_point(info, 0, 0.2f, 0.2f);
+  EXPECT_NEAR(texture_lod(tri, 0.0f, mat, base, 1.0f / 256.0f), 0.0f, 1e-4f);
+  EXPECT_NEAR(texture_lod(tri, 0.0f, mat, base, 4.0f / 256.0f), 2.0f, 1e-4f);
+  // A placement scaled by 2 (area by 4: lod_scale -1) halves texel density.
+  EXPECT_NEAR(texture_lod(tri, -1.0f, mat, base, 4.0f / 256.0f), 1.0f, 1e-4f);
+  // Stretched to twice the width: half the texels per unit of area, lod - 0.5.
+  EXPECT_NEAR(texture_lod(triangle_point(info, 1, 0.2f, 0.2f), 0.0f, mat, base, 4.0f / 256.0f), 1.5f, 1e-4f);
+  EXPECT_TRUE(std::isnan(texture_lod(triangle_point(info, 2, 0.2f, 0.2f), 0.0f, mat, base, 4.0f / 256.0f)));
+}
+
+TEST(Texture, LodLog2IsCloseToLog2) {
+  for (float x : {1.0f, 1.5f, 2.0f, 3.0f, 1e-30f, 1e30f, 0.7f, 123.456f, 1.0f - 1e-7f, 65536.0f})
+    EXPECT_NEAR(lod_log2(x), std::log2(x), 2e-5f) << x;
+  for (int i = 0; i < 10000; ++i) {
+    float x = std::ldexp(1.0f + static_cast<float>(i) / 10000.0f, i % 40 - 20);
+    ASSERT_NEAR(lod_log2(x), std::log2(x), 2e-5f) << x;
+  }
+  EXPECT_EQ(lod_log2(0.0f), -std::numeric_limits<float>::infinity());
+  EXPECT_EQ(lod_log2(std::numeric_limits<float>::infinity()), std::numeric_limits<float>::infinity());
+  EXPECT_TRUE(std::isnan(lod_log2(-1.0f)));
+  EXPECT_TRUE(std::isnan(lod_log2(std::nanf(""))));
 }
 
 TEST(Texture, DecoderOutputIsChecked) {

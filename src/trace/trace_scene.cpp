@@ -57,7 +57,7 @@ void filter_hits(const RTCFilterFunctionNArguments* args) {
     float cos_i = denom > 0.0f ? std::abs(glm::dot(dir, tri.mesh_normal)) / denom : 1.0f;
     float t = RTCRayN_tfar(args->ray, args->N, i);
     float footprint = (ctx->cone_width + t * ctx->cone_spread) / std::max(cos_i, 1e-3f);
-    float a = hit_alpha(m, tri, info.area_scale, footprint);
+    float a = hit_alpha(m, tri, lod_log2(footprint) + info.lod_scale);
     bool opaque = m.alpha_test ? alpha_test_passes(m.material.alpha_test, a, m.material.alpha_threshold) : a >= 0.5f;
     if (!opaque) args->valid[i] = 0;
   }
@@ -116,6 +116,7 @@ void TraceScene::build(const scene::Scene& sc, const scene::TextureDecoder& deco
     inst.normal_to_world = glm::transpose(glm::inverse(l));
     inst.winding = det < 0.0f ? -1.0f : 1.0f;
     inst.area_scale = std::pow(std::abs(det), 2.0f / 3.0f);
+    inst.lod_scale = -0.5f * std::log2(inst.area_scale);
     mesh_used[in.mesh] = true;
     material_used[mat] = true;
   }
@@ -161,6 +162,9 @@ void TraceScene::build(const scene::Scene& sc, const scene::TextureDecoder& deco
     for (size_t slot = 0; slot < scene::kTextureSlots; ++slot) {
       m.textures[slot] = textures.get(m.material.textures[slot].texture);
       m.textured = m.textured || m.textures[slot];
+      if (const Texture* t = m.textures[slot])
+        m.texel_lod[slot] =
+            0.5f * std::log2(static_cast<float>(t->levels.front().width) * static_cast<float>(t->levels.front().height));
     }
     m.alpha_test = m.material.alpha_mode == scene::AlphaMode::Test;
     m.blend = m.material.alpha_mode == scene::AlphaMode::Blend;
@@ -220,6 +224,7 @@ void TraceScene::build(const scene::Scene& sc, const scene::TextureDecoder& deco
       notes.push_back(who + ": too many vertices; skipped");
       continue;
     }
+    fill_uv_lod(info);
 
     RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* v = static_cast<float*>(

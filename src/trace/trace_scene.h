@@ -22,6 +22,9 @@ struct MaterialInfo {
   std::array<const Texture*, scene::kTextureSlots> textures{};  // nullptr: slot unused
   bool textured = false;  // any slot has a texture
   bool alpha_test = false;
+  // 0.5 log2(width x height) of each bound texture's top level: its part of
+  // a lookup's level of detail (surface.h).
+  std::array<float, scene::kTextureSlots> texel_lod{};
   bool blend = false;
   bool additive = false;  // blended with dst factor One: glows and flames, which cast no shadow
 };
@@ -33,6 +36,9 @@ struct MeshInfo {
   const scene::Mesh* mesh = nullptr;
   int uv_sets = 0;  // the leading sets that are complete
   bool normals = false, colors = false;
+  // [set][triangle] for the complete UV sets: 0.5 log2(UV area / mesh
+  // area), fill_uv_lod in surface.h.
+  std::vector<std::vector<float>> uv_lod;
 };
 
 struct InstanceInfo {
@@ -43,6 +49,7 @@ struct InstanceInfo {
   glm::mat3 normal_to_world{1.0f};  // inverse transpose, for shading normals
   float winding = 1.0f;  // -1 for a mirroring transform, which turns the front faces over (as GL does)
   float area_scale = 1.0f;  // world area over mesh area (|det|^(2/3))
+  float lod_scale = 0.0f;   // -0.5 log2(area_scale): texel density from mesh to world units
   scene::Bounds bounds;     // world
   // Coplanar layers (scene::Instance::overlay_of): an overlay is not in the
   // BVH; its base lists it, and a camera hit on the base composites it.
