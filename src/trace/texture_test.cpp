@@ -89,6 +89,41 @@ TEST(Texture, LevelOfDetailPicksAndBlendsLevels) {
   EXPECT_NEAR(sample_texture(t, {0.3f, 0.3f}, 9.0f, b).r, 0.0f, 1e-6f);
 }
 
+// Trilinear lookups (both levels' coordinates and wraps computed together)
+// against the two bilinear lookups they blend, each made on a texture of
+// that one level: random texels, UVs far outside [0, 1), on the edges and
+// on texel centres, every wrap mode, odd sizes and 1-texel levels.
+TEST(Texture, TrilinearIsTheBlendOfItsTwoBilinearLookups) {
+  uint64_t seed = 7;
+  auto next = [&] { return static_cast<uint32_t>((seed = seed * 6364136223846793005ull + 1442695040888963407ull) >> 33); };
+  for (auto [w, h] : {std::pair{8u, 8u}, {5u, 3u}, {1u, 4u}, {64u, 2u}}) {
+    Texture::Level top{w, h, std::vector<uint8_t>(static_cast<size_t>(w) * h * 4)};
+    for (uint8_t& v : top.rgba) v = static_cast<uint8_t>(next());
+    Texture t;
+    t.levels = build_mip_chain(std::move(top));
+    for (int k = 0; k < 4000; ++k) {
+      scene::TextureBinding b;
+      b.wrap_s = next() & 1;
+      b.wrap_t = next() & 1;
+      float u = static_cast<float>(static_cast<int>(next() % 4001) - 2000) / 512.0f;
+      float v = static_cast<float>(static_cast<int>(next() % 4001) - 2000) / 512.0f;
+      if (k % 7 == 0) u = static_cast<float>(next() % 9) / 8.0f;  // edges, centres of 4- and 8-texel rows
+      float lod = static_cast<float>(next() % 1000) / 1000.0f * static_cast<float>(t.levels.size() - 1);
+      auto l0 = static_cast<size_t>(lod);
+      float f = lod - static_cast<float>(l0);
+      if (l0 + 1 >= t.levels.size() || f <= 0.0f) continue;
+      Texture a, c;
+      a.levels = {t.levels[l0]};
+      c.levels = {t.levels[l0 + 1]};
+      glm::vec4 want = glm::mix(sample_texture(a, {u, v}, 0.0f, b), sample_texture(c, {u, v}, 0.0f, b), f);
+      glm::vec4 got = sample_texture(t, {u, v}, lod, b);
+      for (int i = 0; i < 4; ++i)
+        ASSERT_NEAR(got[i], want[i], 2e-6f) << w << "x" << h << " uv " << u << "," << v << " lod " << lod << " wrap "
+                                            << b.wrap_s << b.wrap_t;
+    }
+  }
+}
+
 TEST(Texture, LodFollowsTexelsPerFootprint) {
   // A 1x1 unit quad carrying a 256x256 texture: 256 texels per unit.
   scene::Mesh m;
