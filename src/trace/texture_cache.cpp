@@ -16,22 +16,21 @@ namespace lx::trace {
 
 namespace {
 
-inline uint32_t wrap(int64_t i, uint32_t n, bool repeat) {
+inline uint32_t wrap(int32_t i, uint32_t n, bool repeat) {
+  const auto w = static_cast<int32_t>(n);
   if (repeat) {
-    // After reduce(), texel indices lie within one period of [0, n): no
-    // 64-bit division (eight per trilinear lookup) is needed for them.
-    const int64_t w = n;
-    if (i >= 0 && i < w) return static_cast<uint32_t>(i);
-    if (i < 0 && i >= -w) return static_cast<uint32_t>(i + w);
-    if (i >= w && i < 2 * w) return static_cast<uint32_t>(i - w);
-    int64_t m = i % w;
-    return static_cast<uint32_t>(m < 0 ? m + n : m);
+    // After reduce(), repeating texel indices lie in [-1, n]: one add or
+    // subtract of a period, which the compiler turns into conditional moves
+    // (a general modulo, or 64-bit indices, cost a sixth of a lookup).
+    int32_t r = i < 0 ? i + w : i;
+    return static_cast<uint32_t>(r >= w ? r - w : r);
   }
-  return static_cast<uint32_t>(std::clamp<int64_t>(i, 0, n - 1));
+  return static_cast<uint32_t>(std::clamp<int32_t>(i, 0, w - 1));
 }
 
-// Texel coordinates beyond this are reduced first (repeat) so that the
-// float-to-integer steps stay exact.
+// Texel coordinates are reduced first: into [0, 1] (repeat), which keeps
+// indices within a period of [0, n) (wrap()), or to [-1, 2] (clamp), which
+// keeps them small enough for int32_t.
 inline float reduce(float u, bool repeat) {
   if (!std::isfinite(u)) return 0.0f;
   if (repeat) return u - std::floor(u);
@@ -70,7 +69,7 @@ inline __m128 bilinear(const Texture::Level& l, glm::vec2 uv, const scene::Textu
   float x = uv.x * l.width - 0.5f, y = uv.y * l.height - 0.5f;
   float fx0 = std::floor(x), fy0 = std::floor(y);
   float fx = x - fx0, fy = y - fy0;
-  auto x0 = static_cast<int64_t>(fx0), y0 = static_cast<int64_t>(fy0);
+  auto x0 = static_cast<int32_t>(fx0), y0 = static_cast<int32_t>(fy0);
   uint32_t xa = wrap(x0, l.width, b.wrap_s), xb = wrap(x0 + 1, l.width, b.wrap_s);
   uint32_t ya = wrap(y0, l.height, b.wrap_t), yb = wrap(y0 + 1, l.height, b.wrap_t);
   __m128 top = lerp4(texel4(l, xa, ya), texel4(l, xb, ya), fx);
@@ -79,8 +78,8 @@ inline __m128 bilinear(const Texture::Level& l, glm::vec2 uv, const scene::Textu
 }
 
 glm::vec4 nearest(const Texture::Level& l, glm::vec2 uv, const scene::TextureBinding& b) {
-  auto x = static_cast<int64_t>(std::floor(uv.x * l.width));
-  auto y = static_cast<int64_t>(std::floor(uv.y * l.height));
+  auto x = static_cast<int32_t>(std::floor(uv.x * l.width));
+  auto y = static_cast<int32_t>(std::floor(uv.y * l.height));
   return to_vec4(texel4(l, wrap(x, l.width, b.wrap_s), wrap(y, l.height, b.wrap_t)));
 }
 
