@@ -219,8 +219,7 @@ void resolve_lanes(const RenderContext& ctx, const Tracer::Ray* rays, const Hit*
       // A culled back face lets the ray go on: the general path takes it.
       if (sp[k].back_face && !sp[k].material->material.two_sided) simple[k] = false;
     }
-  for (int k = 0; k < count; ++k)
-    if (simple[k]) surface_look(look[k], sp[k]);
+  surface_looks(look, sp, simple, count);
   if (ctx.opt.shadows == Shadows::None && ctx.opt.bounces == 0) {
     // Lanes with the same light list (one grid cell, or one object's
     // choice) are lit together.

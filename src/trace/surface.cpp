@@ -18,16 +18,27 @@ int uv_set_of(const TrianglePoint& tri, int set) {
 
 bool bound(const MaterialInfo& m, scene::TextureSlot slot) { return m.textures[static_cast<size_t>(slot)] != nullptr; }
 
-// The texture in `slot`, which must be bound, at the point. Without UVs
-// every lane reads texel (0, 0) of the top level.
-glm::vec4 sample_bound(const MaterialInfo& m, scene::TextureSlot slot, const TrianglePoint& tri, float lod_base) {
+// Where the texture in `slot`, which must be bound, is read at the point.
+// Without UVs, texel (0, 0) of the top level.
+struct Lookup {
+  glm::vec2 uv;
+  float lod;
+};
+Lookup lookup_of(const MaterialInfo& m, scene::TextureSlot slot, const TrianglePoint& tri, float lod_base) {
   const auto i = static_cast<size_t>(slot);
   const scene::TextureBinding& b = m.material.slot(slot);
   int set = uv_set_of(tri, b.uv_set);
-  if (set < 0) return sample_texture(*m.textures[i], glm::vec2(0.0f), 0.0f, b);
+  if (set < 0) return {glm::vec2(0.0f), 0.0f};
   float lod = b.mipmaps ? lod_base + tri.info->uv_lod[static_cast<size_t>(set)][tri.prim] + m.texel_lod[i] : 0.0f;
-  return sample_texture(*m.textures[i], tri.lerp(tri.mesh->uvs[static_cast<size_t>(set)]), lod, b);
+  return {tri.lerp(tri.mesh->uvs[static_cast<size_t>(set)]), lod};
 }
+
+glm::vec4 sample_bound(const MaterialInfo& m, scene::TextureSlot slot, const TrianglePoint& tri, float lod_base) {
+  Lookup q = lookup_of(m, slot, tri, lod_base);
+  return sample_texture(*m.textures[static_cast<size_t>(slot)], q.uv, q.lod, m.material.slot(slot));
+}
+
+float lod_base_of(const SurfacePoint& sp) { return lod_log2(sp.footprint) + sp.inst->lod_scale; }
 
 }  // namespace
 
@@ -197,7 +208,7 @@ void surface_look(SurfaceLook& look, const SurfacePoint& sp) {
     look.color = glm::vec4(1.0f, 1.0f, 1.0f, look.colors.alpha);  // what base_color gives without textures
     return;
   }
-  const float lod_base = lod_log2(sp.footprint) + sp.inst->lod_scale;
+  const float lod_base = lod_base_of(sp);
   look.color = base_color(m, sp.tri, lod_base, look.colors.alpha);
   using scene::TextureSlot;
   if (bound(m, TextureSlot::Detail)) {
@@ -210,6 +221,56 @@ void surface_look(SurfaceLook& look, const SurfacePoint& sp) {
       look.color = glm::vec4(glm::mix(glm::vec3(look.color), glm::vec3(decal), decal.a), look.color.a);
     }
   if (bound(m, TextureSlot::Glow)) look.glow = glm::vec3(sample_bound(m, TextureSlot::Glow, sp.tri, lod_base));
+}
+
+LX_AVX2_CLONE
+void surface_looks(SurfaceLook* look, const SurfacePoint* sp, const bool* active, int count) {
+  constexpr int kMax = 16;
+  int lane[kMax], n = 0;
+  glm::vec2 uv[kMax];
+  float lod[kMax];
+  const auto base = scene::TextureSlot::Base;
+  for (int k = 0; k < std::min(count, kMax); ++k) {
+    if (!active[k]) continue;
+    const MaterialInfo& m = *sp[k].material;
+    if (!m.base_only) {
+      surface_look(look[k], sp[k]);
+      continue;
+    }
+    // surface_look's steps for a material with a base texture alone.
+    look[k].glow = glm::vec3(0.0f);
+    look[k].colors = scene::surface_colors(m.material, sp[k].has_color ? &sp[k].vertex_color : nullptr);
+    Lookup q = lookup_of(m, base, sp[k].tri, lod_base_of(sp[k]));
+    lane[n] = k;
+    uv[n] = q.uv;
+    lod[n] = q.lod;
+    ++n;
+  }
+  for (int k = kMax; k < count; ++k)
+    if (active[k]) surface_look(look[k], sp[k]);
+  // Runs of lanes with one material, each read together.
+  bool done[kMax] = {};
+  for (int i = 0; i < n; ++i) {
+    if (done[i]) continue;
+    const MaterialInfo* m = sp[lane[i]].material;
+    int idx[kMax], g = 0;
+    glm::vec2 guv[kMax];
+    float glod[kMax];
+    for (int j = i; j < n; ++j)
+      if (!done[j] && sp[lane[j]].material == m) {
+        done[j] = true;
+        idx[g] = lane[j];
+        guv[g] = uv[j];
+        glod[g] = lod[j];
+        ++g;
+      }
+    glm::vec4 c[kMax];
+    sample_texture_lanes(*m->textures[static_cast<size_t>(base)], m->material.slot(base), guv, glod, g, c);
+    for (int j = 0; j < g; ++j) {
+      look[idx[j]].color = c[j];
+      look[idx[j]].color.a *= look[idx[j]].colors.alpha;
+    }
+  }
 }
 
 }  // namespace lx::trace

@@ -146,5 +146,9 @@ static_assert(std::is_trivially_default_constructible_v<SurfacePoint> &&
               std::is_trivially_default_constructible_v<SurfaceLook>);
 SurfaceLook surface_look(const SurfacePoint& sp);
 void surface_look(SurfaceLook& out, const SurfacePoint& sp);  // in place, as surface_point's
+// surface_look(look[k], sp[k]) for the lanes `active` marks, the same values:
+// lanes whose material has a base texture alone read it together, per run of
+// lanes with one material (sample_texture_lanes), the others one by one.
+void surface_looks(SurfaceLook* look, const SurfacePoint* sp, const bool* active, int count);
 
 }  // namespace lx::trace

@@ -39,6 +39,11 @@ Texture placeholder_texture();
 // footprint (0 = level 0).
 glm::vec4 sample_texture(const Texture& t, glm::vec2 uv, float lod, const scene::TextureBinding& b);
 
+// out[k] = sample_texture(t, uv[k], lod[k], b) for k < n, bit for bit:
+// eight lanes at a time with AVX2 where the CPU has it (texture_lanes.cpp).
+void sample_texture_lanes(const Texture& t, const scene::TextureBinding& b, const glm::vec2* uv, const float* lod,
+                          int n, glm::vec4* out);
+
 class TextureCache {
  public:
   TextureCache() = default;

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "core/error.h"
@@ -122,6 +124,54 @@ TEST(Texture, TrilinearIsTheBlendOfItsTwoBilinearLookups) {
                                             << b.wrap_s << b.wrap_t;
     }
   }
+}
+
+// The eight-lane lookup gives sample_texture's floats exactly, lane by
+// lane, whatever the mix of levels of detail in one call (negative, NaN,
+// infinite, integer, past the last level) and UVs (huge, NaN), with every
+// binding, on square, odd and 1-texel textures; short calls leave the
+// lanes past n alone.
+TEST(Texture, LanesGiveSampleTexturesFloats) {
+  uint64_t seed = 11;
+  auto next = [&] { return static_cast<uint32_t>((seed = seed * 6364136223846793005ull + 1442695040888963407ull) >> 33); };
+  auto pick = [&](float a, float b) { return a + (b - a) * static_cast<float>(next() % 100000) / 100000.0f; };
+  const float special[] = {0.0f, -1.0f, 1.0f, 2.0f, 3.0f, 100.0f, std::nanf(""), std::numeric_limits<float>::infinity(),
+                           -std::numeric_limits<float>::infinity(), 1e30f, -1e-30f, 1.0f - 1e-7f};
+  int compared = 0;
+  for (auto [w, h] : {std::pair{16u, 16u}, {7u, 5u}, {1u, 1u}, {256u, 4u}, {3u, 64u}}) {
+    Texture::Level top{w, h, std::vector<uint8_t>(static_cast<size_t>(w) * h * 4)};
+    for (uint8_t& v : top.rgba) v = static_cast<uint8_t>(next());
+    Texture t;
+    t.levels = build_mip_chain(std::move(top));
+    for (int call = 0; call < 600; ++call) {
+      scene::TextureBinding b;
+      b.wrap_s = next() & 1;
+      b.wrap_t = next() & 1;
+      b.mipmaps = next() % 4 != 0;
+      b.linear = next() % 8 != 0;
+      const int n = 1 + static_cast<int>(next() % 19);
+      std::vector<glm::vec2> uv(n);
+      std::vector<float> lod(n);
+      for (int k = 0; k < n; ++k) {
+        uv[k] = {pick(-3.0f, 3.0f), pick(-3.0f, 3.0f)};
+        if (next() % 10 == 0) uv[k].x = special[next() % std::size(special)];
+        if (next() % 10 == 0) uv[k].y = static_cast<float>(next() % 17) / 16.0f;
+        lod[k] = next() % 4 == 0 ? special[next() % std::size(special)] : pick(-1.0f, 10.0f);
+      }
+      std::vector<glm::vec4> got(n + 1, glm::vec4(-7.0f));
+      sample_texture_lanes(t, b, uv.data(), lod.data(), n, got.data());
+      for (int k = 0; k < n; ++k) {
+        glm::vec4 want = sample_texture(t, uv[k], lod[k], b);
+        for (int i = 0; i < 4; ++i)
+          ASSERT_EQ(std::bit_cast<uint32_t>(got[k][i]), std::bit_cast<uint32_t>(want[i]))
+              << w << "x" << h << " uv " << uv[k].x << "," << uv[k].y << " lod " << lod[k] << " lane " << k << " of "
+              << n << " wrap " << b.wrap_s << b.wrap_t << " mip " << b.mipmaps << " linear " << b.linear;
+        ++compared;
+      }
+      EXPECT_EQ(got[n], glm::vec4(-7.0f));
+    }
+  }
+  EXPECT_GT(compared, 25000);
 }
 
 TEST(Texture, LodFollowsTexelsPerFootprint) {

@@ -1,5 +1,6 @@
 #include "trace/trace_scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <mutex>
@@ -166,6 +167,8 @@ void TraceScene::build(const scene::Scene& sc, const scene::TextureDecoder& deco
         m.texel_lod[slot] =
             0.5f * std::log2(static_cast<float>(t->levels.front().width) * static_cast<float>(t->levels.front().height));
     }
+    m.base_only = m.textures[static_cast<size_t>(scene::TextureSlot::Base)] &&
+                  std::count(m.textures.begin(), m.textures.end(), nullptr) == scene::kTextureSlots - 1;
     m.alpha_test = m.material.alpha_mode == scene::AlphaMode::Test;
     m.blend = m.material.alpha_mode == scene::AlphaMode::Blend;
     m.additive = m.blend && m.material.dst_blend == scene::BlendFactor::One;

@@ -21,6 +21,7 @@ struct MaterialInfo {
   scene::Material material;
   std::array<const Texture*, scene::kTextureSlots> textures{};  // nullptr: slot unused
   bool textured = false;  // any slot has a texture
+  bool base_only = false;  // the base slot has one and no other slot does (surface_looks)
   bool alpha_test = false;
   // 0.5 log2(width x height) of each bound texture's top level: its part of
   // a lookup's level of detail (surface.h).
