@@ -25,10 +25,13 @@ namespace {
 
 constexpr int kMaxLevels = 16;  // 16384 texels (check_level's limit) has 15
 
+// Per level: size, and bytes from `base` (level 0's first texel) to the
+// level's first texel. The levels are separate allocations; a texture whose
+// levels do not all lie within 2 GB of level 0 takes the scalar path.
 struct LevelTable {
   alignas(32) int32_t width[kMaxLevels];
   alignas(32) int32_t height[kMaxLevels];
-  alignas(32) int64_t offset[kMaxLevels];  // bytes from `base` to the level's first texel
+  alignas(32) int32_t offset[kMaxLevels];
   const uint8_t* base;
 };
 
@@ -66,15 +69,22 @@ struct Rgba8 {
   __m256 c[4];
 };
 
-// The four channels, as floats 0..255, of the texels at byte offsets `off`
-// from each lane's level start `level_off` (both from the table's base).
-LX_TARGET inline Rgba8 fetch8(const LevelTable& tab, __m256i level_lo, __m256i level_hi, __m256i off) {
-  auto* base = reinterpret_cast<const long long*>(tab.base);
-  __m256i a_lo = _mm256_add_epi64(level_lo, _mm256_cvtepi32_epi64(_mm256_castsi256_si128(off)));
-  __m256i a_hi = _mm256_add_epi64(level_hi, _mm256_cvtepi32_epi64(_mm256_extracti128_si256(off, 1)));
-  __m128i t_lo = _mm256_i64gather_epi32(reinterpret_cast<const int*>(base), a_lo, 1);
-  __m128i t_hi = _mm256_i64gather_epi32(reinterpret_cast<const int*>(base), a_hi, 1);
-  __m256i t = _mm256_inserti128_si256(_mm256_castsi128_si256(t_lo), t_hi, 1);
+// Entry l of a 16-entry table held in two registers, per lane: two
+// permutes and a blend, where gathers (microcoded on AMD's CPUs) were the
+// lookup's largest cost.
+LX_TARGET inline __m256i table16(__m256i lo, __m256i hi, __m256i l) {
+  __m256i upper = _mm256_cmpgt_epi32(l, _mm256_set1_epi32(7));
+  return _mm256_blendv_epi8(_mm256_permutevar8x32_epi32(lo, l), _mm256_permutevar8x32_epi32(hi, l), upper);
+}
+
+struct Tables {
+  __m256i width[2], height[2], offset[2];
+};
+
+// The four channels, as floats 0..255, of the texels at byte offsets `at`
+// from the table's base.
+LX_TARGET inline Rgba8 fetch8(const LevelTable& tab, __m256i at) {
+  __m256i t = _mm256_i32gather_epi32(reinterpret_cast<const int*>(tab.base), at, 1);
   const __m256i byte = _mm256_set1_epi32(255);
   Rgba8 r;
   r.c[0] = _mm256_cvtepi32_ps(_mm256_and_si256(t, byte));
@@ -87,11 +97,10 @@ LX_TARGET inline Rgba8 fetch8(const LevelTable& tab, __m256i level_lo, __m256i l
 LX_TARGET inline __m256i texel_bytes(__m256i row, __m256i col) { return _mm256_slli_epi32(_mm256_add_epi32(row, col), 2); }
 
 // texture_cache.cpp's bilinear() on each lane's level `l`.
-LX_TARGET inline Rgba8 bilinear8(const LevelTable& tab, __m256i l, __m256 u, __m256 v, const scene::TextureBinding& b) {
-  __m256i w = _mm256_i32gather_epi32(tab.width, l, 4), h = _mm256_i32gather_epi32(tab.height, l, 4);
-  __m256i level_lo = _mm256_i32gather_epi64(reinterpret_cast<const long long*>(tab.offset), _mm256_castsi256_si128(l), 8);
-  __m256i level_hi =
-      _mm256_i32gather_epi64(reinterpret_cast<const long long*>(tab.offset), _mm256_extracti128_si256(l, 1), 8);
+LX_TARGET inline Rgba8 bilinear8(const LevelTable& tab, const Tables& tt, __m256i l, __m256 u, __m256 v,
+                                 const scene::TextureBinding& b) {
+  __m256i w = table16(tt.width[0], tt.width[1], l), h = table16(tt.height[0], tt.height[1], l);
+  __m256i start = table16(tt.offset[0], tt.offset[1], l);
   __m256 x = _mm256_sub_ps(_mm256_mul_ps(u, _mm256_cvtepi32_ps(w)), _mm256_set1_ps(0.5f));
   __m256 y = _mm256_sub_ps(_mm256_mul_ps(v, _mm256_cvtepi32_ps(h)), _mm256_set1_ps(0.5f));
   __m256 fx0 = floor8(x), fy0 = floor8(y);
@@ -101,10 +110,13 @@ LX_TARGET inline Rgba8 bilinear8(const LevelTable& tab, __m256i l, __m256 u, __m
   const __m256i one = _mm256_set1_epi32(1);
   __m256i xa = wrap8(x0, w, b.wrap_s), xb = wrap8(_mm256_add_epi32(x0, one), w, b.wrap_s);
   __m256i ya = wrap8(y0, h, b.wrap_t), yb = wrap8(_mm256_add_epi32(y0, one), h, b.wrap_t);
-  // Byte offsets (y * width + x) * 4: below 2^30 for 16384 x 16384.
+  // Byte offsets (y * width + x) * 4 within the level: below 2^30 for
+  // 16384 x 16384; the sum with the level's start fits (sample_texture_lanes).
   __m256i row_a = _mm256_mullo_epi32(ya, w), row_b = _mm256_mullo_epi32(yb, w);
-  Rgba8 t00 = fetch8(tab, level_lo, level_hi, texel_bytes(row_a, xa)), t01 = fetch8(tab, level_lo, level_hi, texel_bytes(row_a, xb));
-  Rgba8 t10 = fetch8(tab, level_lo, level_hi, texel_bytes(row_b, xa)), t11 = fetch8(tab, level_lo, level_hi, texel_bytes(row_b, xb));
+  Rgba8 t00 = fetch8(tab, _mm256_add_epi32(start, texel_bytes(row_a, xa)));
+  Rgba8 t01 = fetch8(tab, _mm256_add_epi32(start, texel_bytes(row_a, xb)));
+  Rgba8 t10 = fetch8(tab, _mm256_add_epi32(start, texel_bytes(row_b, xa)));
+  Rgba8 t11 = fetch8(tab, _mm256_add_epi32(start, texel_bytes(row_b, xb)));
   Rgba8 r;
   for (int c = 0; c < 4; ++c) {
     __m256 top = lerp8(t00.c[c], t01.c[c], gx, fx);
@@ -141,7 +153,13 @@ LX_TARGET void lanes8(const Texture& t, const LevelTable& tab, const scene::Text
     l1 = _mm256_min_epi32(_mm256_add_epi32(li, _mm256_set1_epi32(1)), last);
     f = _mm256_and_ps(blend, fr);
   }
-  Rgba8 a = bilinear8(tab, l0, u, v, b), c = bilinear8(tab, l1, u, v, b);
+  Tables tt;
+  for (int i = 0; i < 2; ++i) {
+    tt.width[i] = _mm256_load_si256(reinterpret_cast<const __m256i*>(tab.width + 8 * i));
+    tt.height[i] = _mm256_load_si256(reinterpret_cast<const __m256i*>(tab.height + 8 * i));
+    tt.offset[i] = _mm256_load_si256(reinterpret_cast<const __m256i*>(tab.offset + 8 * i));
+  }
+  Rgba8 a = bilinear8(tab, tt, l0, u, v, b), c = bilinear8(tab, tt, l1, u, v, b);
   __m256 g = _mm256_sub_ps(_mm256_set1_ps(1.0f), f);
   alignas(32) float ch[4][8];
   for (int i = 0; i < 4; ++i)
@@ -159,16 +177,23 @@ void sample_texture_lanes(const Texture& t, const scene::TextureBinding& b, cons
 #ifdef LX_LANES_AVX2
   static const bool avx2 = __builtin_cpu_supports("avx2");
   const int levels = static_cast<int>(t.levels.size());
-  if (avx2 && b.linear && levels > 0 && levels <= kMaxLevels) {
-    LevelTable tab;
+  LevelTable tab;
+  bool fits = avx2 && b.linear && levels > 0 && levels <= kMaxLevels;
+  if (fits) {
     tab.base = t.levels.front().rgba.data();
-    for (int i = 0; i < levels; ++i) {
-      const Texture::Level& l = t.levels[static_cast<size_t>(i)];
+    for (int i = 0; i < kMaxLevels; ++i) {
+      const Texture::Level& l = t.levels[static_cast<size_t>(std::min(i, levels - 1))];
       tab.width[i] = static_cast<int32_t>(l.width);
       tab.height[i] = static_cast<int32_t>(l.height);
-      tab.offset[i] = static_cast<int64_t>(reinterpret_cast<uintptr_t>(l.rgba.data()) -
-                                           reinterpret_cast<uintptr_t>(tab.base));
+      // Every texel's byte offset from base, start + (y * width + x) * 4,
+      // must fit in int32_t: the gathers' indices are 32 bits.
+      auto start = static_cast<int64_t>(reinterpret_cast<uintptr_t>(l.rgba.data()) -
+                                        reinterpret_cast<uintptr_t>(tab.base));
+      fits = fits && start >= INT32_MIN && start + static_cast<int64_t>(l.rgba.size()) <= INT32_MAX;
+      tab.offset[i] = static_cast<int32_t>(start);
     }
+  }
+  if (fits) {
     for (int k = 0; k < n; k += 8) lanes8(t, tab, b, uv + k, lod + k, std::min(8, n - k), out + k);
     return;
   }
