@@ -219,7 +219,12 @@ void resolve_lanes(const RenderContext& ctx, const Tracer::Ray* rays, const Hit*
       // A culled back face lets the ray go on: the general path takes it.
       if (sp[k].back_face && !sp[k].material->material.two_sided) simple[k] = false;
     }
+  // GCC cannot see that the lanes surface_looks reads are the ones
+  // surface_point_begin wrote above.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
   surface_looks(look, sp, simple, count);
+#pragma GCC diagnostic pop
   if (ctx.opt.shadows == Shadows::None && ctx.opt.bounces == 0) {
     // Lanes with the same light list (one grid cell, or one object's
     // choice) are lit together.
