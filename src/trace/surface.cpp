@@ -24,7 +24,7 @@ struct Lookup {
   glm::vec2 uv;
   float lod;
 };
-Lookup lookup_of(const MaterialInfo& m, scene::TextureSlot slot, const TrianglePoint& tri, float lod_base) {
+inline Lookup lookup_of(const MaterialInfo& m, scene::TextureSlot slot, const TrianglePoint& tri, float lod_base) {
   const auto i = static_cast<size_t>(slot);
   const scene::TextureBinding& b = m.material.slot(slot);
   int set = uv_set_of(tri, b.uv_set);

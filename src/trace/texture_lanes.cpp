@@ -177,12 +177,12 @@ void sample_texture_lanes(const Texture& t, const scene::TextureBinding& b, cons
 #ifdef LX_LANES_AVX2
   static const bool avx2 = __builtin_cpu_supports("avx2");
   const int levels = static_cast<int>(t.levels.size());
-  LevelTable tab;
+  LevelTable tab{};  // entries past the last level are never selected
   bool fits = avx2 && b.linear && levels > 0 && levels <= kMaxLevels;
   if (fits) {
     tab.base = t.levels.front().rgba.data();
-    for (int i = 0; i < kMaxLevels; ++i) {
-      const Texture::Level& l = t.levels[static_cast<size_t>(std::min(i, levels - 1))];
+    for (int i = 0; i < levels; ++i) {
+      const Texture::Level& l = t.levels[static_cast<size_t>(i)];
       tab.width[i] = static_cast<int32_t>(l.width);
       tab.height[i] = static_cast<int32_t>(l.height);
       // Every texel's byte offset from base, start + (y * width + x) * 4,
