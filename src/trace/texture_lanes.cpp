@@ -159,11 +159,18 @@ LX_TARGET void lanes8(const Texture& t, const LevelTable& tab, const scene::Text
     tt.height[i] = _mm256_load_si256(reinterpret_cast<const __m256i*>(tab.height + 8 * i));
     tt.offset[i] = _mm256_load_si256(reinterpret_cast<const __m256i*>(tab.offset + 8 * i));
   }
-  Rgba8 a = bilinear8(tab, tt, l0, u, v, b), c = bilinear8(tab, tt, l1, u, v, b);
-  __m256 g = _mm256_sub_ps(_mm256_set1_ps(1.0f), f);
+  Rgba8 a = bilinear8(tab, tt, l0, u, v, b);
   alignas(32) float ch[4][8];
-  for (int i = 0; i < 4; ++i)
-    _mm256_store_ps(ch[i], _mm256_mul_ps(lerp8(a.c[i], c.c[i], g, f), _mm256_set1_ps(1.0f / 255.0f)));
+  if (_mm256_movemask_ps(_mm256_cmp_ps(f, _mm256_setzero_ps(), _CMP_NEQ_UQ)) == 0) {
+    // No lane blends two levels (magnified, or at integer levels): the
+    // blend with weight 0 would give `a` exactly, so it is skipped.
+    for (int i = 0; i < 4; ++i) _mm256_store_ps(ch[i], _mm256_mul_ps(a.c[i], _mm256_set1_ps(1.0f / 255.0f)));
+  } else {
+    Rgba8 c = bilinear8(tab, tt, l1, u, v, b);
+    __m256 g = _mm256_sub_ps(_mm256_set1_ps(1.0f), f);
+    for (int i = 0; i < 4; ++i)
+      _mm256_store_ps(ch[i], _mm256_mul_ps(lerp8(a.c[i], c.c[i], g, f), _mm256_set1_ps(1.0f / 255.0f)));
+  }
   for (int k = 0; k < n; ++k) out[k] = glm::vec4(ch[0][k], ch[1][k], ch[2][k], ch[3][k]);
 }
 
