@@ -25,14 +25,18 @@ namespace {
 
 constexpr int kMaxLevels = 16;  // 16384 texels (check_level's limit) has 15
 
-// Per level: size, and bytes from `base` (level 0's first texel) to the
-// level's first texel. The levels are separate allocations; a texture whose
-// levels do not all lie within 2 GB of level 0 takes the scalar path.
+// Per level: size, first texel, and bytes from `base` (level 0's first
+// texel) to it. The levels are separate allocations: where they all lie
+// within 2 GB of level 0 (`near`), one gather from `base` reads a texel of
+// any level; elsewhere (a large level the allocator placed apart) each
+// distinct level among the lanes is gathered from its own start.
 struct LevelTable {
   alignas(32) int32_t width[kMaxLevels];
   alignas(32) int32_t height[kMaxLevels];
   alignas(32) int32_t offset[kMaxLevels];
+  const uint8_t* data[kMaxLevels];
   const uint8_t* base;
+  bool near;
 };
 
 #if defined(__GNUC__) && defined(__x86_64__)
@@ -81,10 +85,8 @@ struct Tables {
   __m256i width[2], height[2], offset[2];
 };
 
-// The four channels, as floats 0..255, of the texels at byte offsets `at`
-// from the table's base.
-LX_TARGET inline Rgba8 fetch8(const LevelTable& tab, __m256i at) {
-  __m256i t = _mm256_i32gather_epi32(reinterpret_cast<const int*>(tab.base), at, 1);
+// The four channels, as floats 0..255, of packed RGBA8 texels.
+LX_TARGET inline Rgba8 unpack8(__m256i t) {
   const __m256i byte = _mm256_set1_epi32(255);
   Rgba8 r;
   r.c[0] = _mm256_cvtepi32_ps(_mm256_and_si256(t, byte));
@@ -100,7 +102,7 @@ LX_TARGET inline __m256i texel_bytes(__m256i row, __m256i col) { return _mm256_s
 LX_TARGET inline Rgba8 bilinear8(const LevelTable& tab, const Tables& tt, __m256i l, __m256 u, __m256 v,
                                  const scene::TextureBinding& b) {
   __m256i w = table16(tt.width[0], tt.width[1], l), h = table16(tt.height[0], tt.height[1], l);
-  __m256i start = table16(tt.offset[0], tt.offset[1], l);
+
   __m256 x = _mm256_sub_ps(_mm256_mul_ps(u, _mm256_cvtepi32_ps(w)), _mm256_set1_ps(0.5f));
   __m256 y = _mm256_sub_ps(_mm256_mul_ps(v, _mm256_cvtepi32_ps(h)), _mm256_set1_ps(0.5f));
   __m256 fx0 = floor8(x), fy0 = floor8(y);
@@ -111,12 +113,29 @@ LX_TARGET inline Rgba8 bilinear8(const LevelTable& tab, const Tables& tt, __m256
   __m256i xa = wrap8(x0, w, b.wrap_s), xb = wrap8(_mm256_add_epi32(x0, one), w, b.wrap_s);
   __m256i ya = wrap8(y0, h, b.wrap_t), yb = wrap8(_mm256_add_epi32(y0, one), h, b.wrap_t);
   // Byte offsets (y * width + x) * 4 within the level: below 2^30 for
-  // 16384 x 16384; the sum with the level's start fits (sample_texture_lanes).
+  // 16384 x 16384.
   __m256i row_a = _mm256_mullo_epi32(ya, w), row_b = _mm256_mullo_epi32(yb, w);
-  Rgba8 t00 = fetch8(tab, _mm256_add_epi32(start, texel_bytes(row_a, xa)));
-  Rgba8 t01 = fetch8(tab, _mm256_add_epi32(start, texel_bytes(row_a, xb)));
-  Rgba8 t10 = fetch8(tab, _mm256_add_epi32(start, texel_bytes(row_b, xa)));
-  Rgba8 t11 = fetch8(tab, _mm256_add_epi32(start, texel_bytes(row_b, xb)));
+  __m256i at[4] = {texel_bytes(row_a, xa), texel_bytes(row_a, xb), texel_bytes(row_b, xa), texel_bytes(row_b, xb)};
+  __m256i texel[4];
+  if (tab.near) {
+    // The sum with the level's start fits (sample_texture_lanes).
+    __m256i start = table16(tt.offset[0], tt.offset[1], l);
+    for (int c = 0; c < 4; ++c)
+      texel[c] = _mm256_i32gather_epi32(reinterpret_cast<const int*>(tab.base), _mm256_add_epi32(start, at[c]), 1);
+  } else {
+    alignas(32) int32_t level[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(level), l);
+    __m256i todo = _mm256_set1_epi32(-1);
+    for (int c = 0; c < 4; ++c) texel[c] = _mm256_setzero_si256();
+    while (int left = _mm256_movemask_ps(_mm256_castsi256_ps(todo))) {
+      const int first = level[__builtin_ctz(static_cast<unsigned>(left))];
+      __m256i same = _mm256_and_si256(todo, _mm256_cmpeq_epi32(l, _mm256_set1_epi32(first)));
+      const auto* start = reinterpret_cast<const int*>(tab.data[first]);
+      for (int c = 0; c < 4; ++c) texel[c] = _mm256_mask_i32gather_epi32(texel[c], start, at[c], same, 1);
+      todo = _mm256_andnot_si256(same, todo);
+    }
+  }
+  Rgba8 t00 = unpack8(texel[0]), t01 = unpack8(texel[1]), t10 = unpack8(texel[2]), t11 = unpack8(texel[3]);
   Rgba8 r;
   for (int c = 0; c < 4; ++c) {
     __m256 top = lerp8(t00.c[c], t01.c[c], gx, fx);
@@ -179,33 +198,47 @@ LX_TARGET void lanes8(const Texture& t, const LevelTable& tab, const scene::Text
 
 }  // namespace
 
-void sample_texture_lanes(const Texture& t, const scene::TextureBinding& b, const glm::vec2* uv, const float* lod,
-                          int n, glm::vec4* out) {
+namespace {
+
+void lanes(const Texture& t, const scene::TextureBinding& b, const glm::vec2* uv, const float* lod, int n,
+           glm::vec4* out, bool apart) {
 #ifdef LX_LANES_AVX2
   static const bool avx2 = __builtin_cpu_supports("avx2");
   const int levels = static_cast<int>(t.levels.size());
   LevelTable tab{};  // entries past the last level are never selected
-  bool fits = avx2 && b.linear && levels > 0 && levels <= kMaxLevels;
-  if (fits) {
+  if (avx2 && b.linear && levels > 0 && levels <= kMaxLevels) {
     tab.base = t.levels.front().rgba.data();
+    tab.near = true;
     for (int i = 0; i < levels; ++i) {
       const Texture::Level& l = t.levels[static_cast<size_t>(i)];
       tab.width[i] = static_cast<int32_t>(l.width);
       tab.height[i] = static_cast<int32_t>(l.height);
+      tab.data[i] = l.rgba.data();
       // Every texel's byte offset from base, start + (y * width + x) * 4,
-      // must fit in int32_t: the gathers' indices are 32 bits.
+      // must fit in int32_t for one gather from base: its indices are 32 bits.
       auto start = static_cast<int64_t>(reinterpret_cast<uintptr_t>(l.rgba.data()) -
                                         reinterpret_cast<uintptr_t>(tab.base));
-      fits = fits && start >= INT32_MIN && start + static_cast<int64_t>(l.rgba.size()) <= INT32_MAX;
+      tab.near = tab.near && start >= INT32_MIN && start + static_cast<int64_t>(l.rgba.size()) <= INT32_MAX;
       tab.offset[i] = static_cast<int32_t>(start);
     }
-  }
-  if (fits) {
+    tab.near = tab.near && !apart;
     for (int k = 0; k < n; k += 8) lanes8(t, tab, b, uv + k, lod + k, std::min(8, n - k), out + k);
     return;
   }
 #endif
   for (int k = 0; k < n; ++k) out[k] = sample_texture(t, uv[k], lod[k], b);
+}
+
+}  // namespace
+
+void sample_texture_lanes(const Texture& t, const scene::TextureBinding& b, const glm::vec2* uv, const float* lod,
+                          int n, glm::vec4* out) {
+  lanes(t, b, uv, lod, n, out, false);
+}
+
+void sample_texture_lanes_apart(const Texture& t, const scene::TextureBinding& b, const glm::vec2* uv,
+                                const float* lod, int n, glm::vec4* out) {
+  lanes(t, b, uv, lod, n, out, true);
 }
 
 }  // namespace lx::trace

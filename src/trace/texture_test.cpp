@@ -129,7 +129,8 @@ TEST(Texture, TrilinearIsTheBlendOfItsTwoBilinearLookups) {
 // The eight-lane lookup gives sample_texture's floats exactly, lane by
 // lane, whatever the mix of levels of detail in one call (negative, NaN,
 // infinite, integer, past the last level) and UVs (huge, NaN), with every
-// binding, on square, odd and 1-texel textures; short calls leave the
+// binding, on square, odd and 1-texel textures, whether the levels are
+// read from level 0's start or each from its own; short calls leave the
 // lanes past n alone.
 TEST(Texture, LanesGiveSampleTexturesFloats) {
   uint64_t seed = 11;
@@ -159,7 +160,8 @@ TEST(Texture, LanesGiveSampleTexturesFloats) {
         lod[k] = next() % 4 == 0 ? special[next() % std::size(special)] : pick(-1.0f, 10.0f);
       }
       std::vector<glm::vec4> got(n + 1, glm::vec4(-7.0f));
-      sample_texture_lanes(t, b, uv.data(), lod.data(), n, got.data());
+      // Half the calls read each level from its own start (levels far apart).
+      (call % 2 ? sample_texture_lanes_apart : sample_texture_lanes)(t, b, uv.data(), lod.data(), n, got.data());
       for (int k = 0; k < n; ++k) {
         glm::vec4 want = sample_texture(t, uv[k], lod[k], b);
         for (int i = 0; i < 4; ++i)
@@ -180,7 +182,7 @@ TEST(Texture, LodFollowsTexelsPerFootprint) {
   m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 0}, {2, 0, 0}, {0, 1, 0}, {0, 0, 0}};
   m.uvs = {{{0, 0}, {1, 0}, {0, 1}, {0, 0}, {1, 0}, {0, 1}, {0, 0}}};
   m.indices = {0, 1, 2, 3, 4, 5, 0, 1, 6};  // the second is twice as wide, the third has no area
-  MeshInfo info{&m, 1, false, false};
+  MeshInfo info{&m, 1, false, false, {}};
   fill_uv_lod(info);
   Texture t;
   t.levels.push_back({256, 256, std::vector<uint8_t>(256 * 256 * 4)});
