@@ -91,18 +91,32 @@ TEST(Texture, LevelOfDetailPicksAndBlendsLevels) {
   EXPECT_NEAR(sample_texture(t, {0.3f, 0.3f}, 9.0f, b).r, 0.0f, 1e-6f);
 }
 
+// The random cases below: a 64-bit LCG (the same sequence everywhere) and
+// textures of random texels with their mip chains.
+struct Lcg {
+  uint64_t state;
+  uint32_t operator()() {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<uint32_t>(state >> 33);
+  }
+};
+
+Texture random_texture(uint32_t w, uint32_t h, Lcg& next) {
+  Texture::Level top{w, h, std::vector<uint8_t>(static_cast<size_t>(w) * h * 4)};
+  for (uint8_t& v : top.rgba) v = static_cast<uint8_t>(next());
+  Texture t;
+  t.levels = build_mip_chain(std::move(top));
+  return t;
+}
+
 // Trilinear lookups (both levels' coordinates and wraps computed together)
 // against the two bilinear lookups they blend, each made on a texture of
 // that one level: random texels, UVs far outside [0, 1), on the edges and
 // on texel centres, every wrap mode, odd sizes and 1-texel levels.
 TEST(Texture, TrilinearIsTheBlendOfItsTwoBilinearLookups) {
-  uint64_t seed = 7;
-  auto next = [&] { return static_cast<uint32_t>((seed = seed * 6364136223846793005ull + 1442695040888963407ull) >> 33); };
+  Lcg next{7};
   for (auto [w, h] : {std::pair{8u, 8u}, {5u, 3u}, {1u, 4u}, {64u, 2u}}) {
-    Texture::Level top{w, h, std::vector<uint8_t>(static_cast<size_t>(w) * h * 4)};
-    for (uint8_t& v : top.rgba) v = static_cast<uint8_t>(next());
-    Texture t;
-    t.levels = build_mip_chain(std::move(top));
+    Texture t = random_texture(w, h, next);
     for (int k = 0; k < 4000; ++k) {
       scene::TextureBinding b;
       b.wrap_s = next() & 1;
@@ -133,17 +147,13 @@ TEST(Texture, TrilinearIsTheBlendOfItsTwoBilinearLookups) {
 // read from level 0's start or each from its own; short calls leave the
 // lanes past n alone.
 TEST(Texture, LanesGiveSampleTexturesFloats) {
-  uint64_t seed = 11;
-  auto next = [&] { return static_cast<uint32_t>((seed = seed * 6364136223846793005ull + 1442695040888963407ull) >> 33); };
+  Lcg next{11};
   auto pick = [&](float a, float b) { return a + (b - a) * static_cast<float>(next() % 100000) / 100000.0f; };
   const float special[] = {0.0f, -1.0f, 1.0f, 2.0f, 3.0f, 100.0f, std::nanf(""), std::numeric_limits<float>::infinity(),
                            -std::numeric_limits<float>::infinity(), 1e30f, -1e-30f, 1.0f - 1e-7f};
   int compared = 0;
   for (auto [w, h] : {std::pair{16u, 16u}, {7u, 5u}, {1u, 1u}, {256u, 4u}, {3u, 64u}}) {
-    Texture::Level top{w, h, std::vector<uint8_t>(static_cast<size_t>(w) * h * 4)};
-    for (uint8_t& v : top.rgba) v = static_cast<uint8_t>(next());
-    Texture t;
-    t.levels = build_mip_chain(std::move(top));
+    const Texture t = random_texture(w, h, next);
     for (int call = 0; call < 600; ++call) {
       scene::TextureBinding b;
       b.wrap_s = next() & 1;
