@@ -16,6 +16,16 @@ int uv_set_of(const TrianglePoint& tri, int set) {
   return n == 0 ? -1 : (set >= 0 && set < n) ? set : 0;
 }
 
+}  // namespace
+
+float texture_lod(const TrianglePoint& tri, float lod_base, const MaterialInfo& m, scene::TextureSlot slot) {
+  int set = uv_set_of(tri, m.material.slot(slot).uv_set);
+  if (set < 0) return 0.0f;
+  return lod_base + tri.info->uv_lod[static_cast<size_t>(set)][tri.prim] + m.texel_lod[static_cast<size_t>(slot)];
+}
+
+namespace {
+
 bool bound(const MaterialInfo& m, scene::TextureSlot slot) { return m.textures[static_cast<size_t>(slot)] != nullptr; }
 
 // Where the texture in `slot`, which must be bound, is read at the point.
@@ -25,12 +35,10 @@ struct Lookup {
   float lod;
 };
 inline Lookup lookup_of(const MaterialInfo& m, scene::TextureSlot slot, const TrianglePoint& tri, float lod_base) {
-  const auto i = static_cast<size_t>(slot);
   const scene::TextureBinding& b = m.material.slot(slot);
   int set = uv_set_of(tri, b.uv_set);
   if (set < 0) return {glm::vec2(0.0f), 0.0f};
-  float lod = b.mipmaps ? lod_base + tri.info->uv_lod[static_cast<size_t>(set)][tri.prim] + m.texel_lod[i] : 0.0f;
-  return {tri.lerp(tri.mesh->uvs[static_cast<size_t>(set)]), lod};
+  return {tri.lerp(tri.mesh->uvs[static_cast<size_t>(set)]), b.mipmaps ? texture_lod(tri, lod_base, m, slot) : 0.0f};
 }
 
 glm::vec4 sample_bound(const MaterialInfo& m, scene::TextureSlot slot, const TrianglePoint& tri, float lod_base) {
@@ -82,14 +90,6 @@ void fill_uv_lod(MeshInfo& info) {
         info.uv_lod[static_cast<size_t>(s)][t] = 0.5f * std::log2(ratio);
     }
   }
-}
-
-float texture_lod(const TrianglePoint& tri, float lod_scale, const MaterialInfo& m, scene::TextureSlot slot,
-                  float footprint) {
-  int set = uv_set_of(tri, m.material.slot(slot).uv_set);
-  if (set < 0) return 0.0f;
-  return lod_log2(footprint) + lod_scale + tri.info->uv_lod[static_cast<size_t>(set)][tri.prim] +
-         m.texel_lod[static_cast<size_t>(slot)];
 }
 
 LX_AVX2_CLONE

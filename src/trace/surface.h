@@ -123,10 +123,10 @@ inline float lod_log2(float x) {
   return e + p * t;
 }
 
-// The level of detail of one texture at a hit (the sum above), for the
-// instance whose placement gives `lod_scale`.
-float texture_lod(const TrianglePoint& tri, float lod_scale, const MaterialInfo& m, scene::TextureSlot slot,
-                  float footprint);
+// The level of detail of the texture in `slot` at a hit (the sum above):
+// what every lookup uses. NaN where the triangle has no area in UV or
+// mesh space; 0 for a mesh without UVs.
+float texture_lod(const TrianglePoint& tri, float lod_base, const MaterialInfo& m, scene::TextureSlot slot);
 
 // Steps 1 and 2 (base with diffuse alpha, dark map). `lod_base` as above.
 glm::vec4 base_color(const MaterialInfo& m, const TrianglePoint& tri, float lod_base, float diffuse_alpha);
@@ -134,7 +134,7 @@ glm::vec4 base_color(const MaterialInfo& m, const TrianglePoint& tri, float lod_
 bool alpha_test_passes(scene::CompareFunc f, float alpha, float threshold);
 
 // What the alpha test sees at a hit: computed by the filters without a
-// full SurfacePoint. `footprint` as in SurfacePoint.
+// full SurfacePoint. `lod_base` as above.
 float hit_alpha(const MaterialInfo& m, const TrianglePoint& tri, float lod_base);
 
 struct SurfaceLook {

@@ -201,13 +201,13 @@ TEST(Texture, LodFollowsTexelsPerFootprint) {
   mat.texel_lod[0] = 8.0f;  // 0.5 log2(256 x 256), as TraceScene sets it
   const auto base = scene::TextureSlot::Base;
   TrianglePoint tri = triangle_point(info, 0, 0.2f, 0.2f);
-  EXPECT_NEAR(texture_lod(tri, 0.0f, mat, base, 1.0f / 256.0f), 0.0f, 1e-4f);
-  EXPECT_NEAR(texture_lod(tri, 0.0f, mat, base, 4.0f / 256.0f), 2.0f, 1e-4f);
-  // A placement scaled by 2 (area by 4: lod_scale -1) halves texel density.
-  EXPECT_NEAR(texture_lod(tri, -1.0f, mat, base, 4.0f / 256.0f), 1.0f, 1e-4f);
+  EXPECT_NEAR(texture_lod(tri, lod_log2(1.0f / 256.0f), mat, base), 0.0f, 1e-4f);
+  EXPECT_NEAR(texture_lod(tri, lod_log2(4.0f / 256.0f), mat, base), 2.0f, 1e-4f);
+  // A placement scaled by 2 (area by 4: lod_scale -1, added to lod_base) halves texel density.
+  EXPECT_NEAR(texture_lod(tri, lod_log2(4.0f / 256.0f) - 1.0f, mat, base), 1.0f, 1e-4f);
   // Stretched to twice the width: half the texels per unit of area, lod - 0.5.
-  EXPECT_NEAR(texture_lod(triangle_point(info, 1, 0.2f, 0.2f), 0.0f, mat, base, 4.0f / 256.0f), 1.5f, 1e-4f);
-  EXPECT_TRUE(std::isnan(texture_lod(triangle_point(info, 2, 0.2f, 0.2f), 0.0f, mat, base, 4.0f / 256.0f)));
+  EXPECT_NEAR(texture_lod(triangle_point(info, 1, 0.2f, 0.2f), lod_log2(4.0f / 256.0f), mat, base), 1.5f, 1e-4f);
+  EXPECT_TRUE(std::isnan(texture_lod(triangle_point(info, 2, 0.2f, 0.2f), lod_log2(4.0f / 256.0f), mat, base)));
 }
 
 TEST(Texture, LodLog2IsCloseToLog2) {
