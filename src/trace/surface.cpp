@@ -9,22 +9,6 @@ namespace lx::trace {
 
 namespace {
 
-// A binding naming a set the mesh lacks falls back to set 0; -1: the mesh
-// has none.
-int uv_set_of(const TrianglePoint& tri, int set) {
-  int n = tri.info->uv_sets;
-  return n == 0 ? -1 : (set >= 0 && set < n) ? set : 0;
-}
-
-}  // namespace
-
-float texture_lod(const TrianglePoint& tri, float lod_base, const MaterialInfo& m, scene::TextureSlot slot) {
-  int set = uv_set_of(tri, m.material.slot(slot).uv_set);
-  if (set < 0) return 0.0f;
-  return lod_base + tri.info->uv_lod[static_cast<size_t>(set)][tri.prim] + m.texel_lod[static_cast<size_t>(slot)];
-}
-
-namespace {
 
 bool bound(const MaterialInfo& m, scene::TextureSlot slot) { return m.textures[static_cast<size_t>(slot)] != nullptr; }
 
@@ -38,7 +22,7 @@ inline Lookup lookup_of(const MaterialInfo& m, scene::TextureSlot slot, const Tr
   const scene::TextureBinding& b = m.material.slot(slot);
   int set = uv_set_of(tri, b.uv_set);
   if (set < 0) return {glm::vec2(0.0f), 0.0f};
-  return {tri.lerp(tri.mesh->uvs[static_cast<size_t>(set)]), b.mipmaps ? texture_lod(tri, lod_base, m, slot) : 0.0f};
+  return {tri.lerp(tri.mesh->uvs[static_cast<size_t>(set)]), b.mipmaps ? texture_lod_in(tri, set, lod_base, m, slot) : 0.0f};
 }
 
 glm::vec4 sample_bound(const MaterialInfo& m, scene::TextureSlot slot, const TrianglePoint& tri, float lod_base) {

@@ -126,7 +126,21 @@ inline float lod_log2(float x) {
 // The level of detail of the texture in `slot` at a hit (the sum above):
 // what every lookup uses. NaN where the triangle has no area in UV or
 // mesh space; 0 for a mesh without UVs.
-float texture_lod(const TrianglePoint& tri, float lod_base, const MaterialInfo& m, scene::TextureSlot slot);
+// A binding naming a set the mesh lacks falls back to set 0; -1: the mesh
+// has none.
+inline int uv_set_of(const TrianglePoint& tri, int set) {
+  int n = tri.info->uv_sets;
+  return n == 0 ? -1 : (set >= 0 && set < n) ? set : 0;
+}
+// The sum for UV set `set` (uv_set_of's, not -1).
+inline float texture_lod_in(const TrianglePoint& tri, int set, float lod_base, const MaterialInfo& m,
+                            scene::TextureSlot slot) {
+  return lod_base + tri.info->uv_lod[static_cast<size_t>(set)][tri.prim] + m.texel_lod[static_cast<size_t>(slot)];
+}
+inline float texture_lod(const TrianglePoint& tri, float lod_base, const MaterialInfo& m, scene::TextureSlot slot) {
+  int set = uv_set_of(tri, m.material.slot(slot).uv_set);
+  return set < 0 ? 0.0f : texture_lod_in(tri, set, lod_base, m, slot);
+}
 
 // Steps 1 and 2 (base with diffuse alpha, dark map). `lod_base` as above.
 glm::vec4 base_color(const MaterialInfo& m, const TrianglePoint& tri, float lod_base, float diffuse_alpha);
