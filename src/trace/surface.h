@@ -39,8 +39,8 @@ struct TrianglePoint {
   float b0, b1, b2;
   glm::vec3 mesh_normal;  // cross(p1 - p0, p2 - p0) in mesh space, as wound
 
-  // Its length, twice the triangle's area: only texture lookups need it, so
-  // it is not paid for at every hit.
+  // Its length, twice the triangle's area: only the alpha-test filter needs
+  // it (for the incidence angle), so it is not paid for at every hit.
   float mesh_area2() const { return std::sqrt(glm::dot(mesh_normal, mesh_normal)); }
 
   template <class T>

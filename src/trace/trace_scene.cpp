@@ -116,8 +116,7 @@ void TraceScene::build(const scene::Scene& sc, const scene::TextureDecoder& deco
     inst.to_world = in.transform;
     inst.normal_to_world = glm::transpose(glm::inverse(l));
     inst.winding = det < 0.0f ? -1.0f : 1.0f;
-    inst.area_scale = std::pow(std::abs(det), 2.0f / 3.0f);
-    inst.lod_scale = -0.5f * std::log2(inst.area_scale);
+    inst.lod_scale = -std::log2(std::abs(det)) / 3.0f;
     mesh_used[in.mesh] = true;
     material_used[mat] = true;
   }

@@ -49,8 +49,9 @@ struct InstanceInfo {
   glm::mat4 to_world{1.0f};
   glm::mat3 normal_to_world{1.0f};  // inverse transpose, for shading normals
   float winding = 1.0f;  // -1 for a mirroring transform, which turns the front faces over (as GL does)
-  float area_scale = 1.0f;  // world area over mesh area (|det|^(2/3))
-  float lod_scale = 0.0f;   // -0.5 log2(area_scale): texel density from mesh to world units
+  // Texel density from mesh to world units: -0.5 log2 of world area over
+  // mesh area, which is |det|^(2/3).
+  float lod_scale = 0.0f;
   scene::Bounds bounds;     // world
   // Coplanar layers (scene::Instance::overlay_of): an overlay is not in the
   // BVH; its base lists it, and a camera hit on the base composites it.
