@@ -43,10 +43,6 @@ glm::vec4 sample_texture(const Texture& t, glm::vec2 uv, float lod, const scene:
 // eight lanes at a time with AVX2 where the CPU has it (texture_lanes.cpp).
 void sample_texture_lanes(const Texture& t, const scene::TextureBinding& b, const glm::vec2* uv, const float* lod,
                           int n, glm::vec4* out);
-// The same, each level gathered from its own start, as a texture whose
-// levels lie more than 2 GB apart is read; for tests.
-void sample_texture_lanes_apart(const Texture& t, const scene::TextureBinding& b, const glm::vec2* uv,
-                                const float* lod, int n, glm::vec4* out);
 
 class TextureCache {
  public:

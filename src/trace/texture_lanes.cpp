@@ -25,18 +25,13 @@ namespace {
 
 constexpr int kMaxLevels = 16;  // 16384 texels (check_level's limit) has 15
 
-// Per level: size, first texel, and bytes from `base` (level 0's first
-// texel) to it. The levels are separate allocations: where they all lie
-// within 2 GB of level 0 (`near`), one gather from `base` reads a texel of
-// any level; elsewhere (a large level the allocator placed apart) each
-// distinct level among the lanes is gathered from its own start.
+// Per level: size and first texel. The levels are separate allocations, so
+// each distinct level among the lanes is gathered from its own start (most
+// calls have one or two).
 struct LevelTable {
   alignas(32) int32_t width[kMaxLevels];
   alignas(32) int32_t height[kMaxLevels];
-  alignas(32) int32_t offset[kMaxLevels];
   const uint8_t* data[kMaxLevels];
-  const uint8_t* base;
-  bool near;
 };
 
 #if defined(__GNUC__) && defined(__x86_64__)
@@ -82,7 +77,7 @@ LX_TARGET inline __m256i table16(__m256i lo, __m256i hi, __m256i l) {
 }
 
 struct Tables {
-  __m256i width[2], height[2], offset[2];
+  __m256i width[2], height[2];
 };
 
 // The four channels, as floats 0..255, of packed RGBA8 texels.
@@ -117,23 +112,16 @@ LX_TARGET inline Rgba8 bilinear8(const LevelTable& tab, const Tables& tt, __m256
   __m256i row_a = _mm256_mullo_epi32(ya, w), row_b = _mm256_mullo_epi32(yb, w);
   __m256i at[4] = {texel_bytes(row_a, xa), texel_bytes(row_a, xb), texel_bytes(row_b, xa), texel_bytes(row_b, xb)};
   __m256i texel[4];
-  if (tab.near) {
-    // The sum with the level's start fits (sample_texture_lanes).
-    __m256i start = table16(tt.offset[0], tt.offset[1], l);
-    for (int c = 0; c < 4; ++c)
-      texel[c] = _mm256_i32gather_epi32(reinterpret_cast<const int*>(tab.base), _mm256_add_epi32(start, at[c]), 1);
-  } else {
-    alignas(32) int32_t level[8];
-    _mm256_store_si256(reinterpret_cast<__m256i*>(level), l);
-    __m256i todo = _mm256_set1_epi32(-1);
-    for (int c = 0; c < 4; ++c) texel[c] = _mm256_setzero_si256();
-    while (int left = _mm256_movemask_ps(_mm256_castsi256_ps(todo))) {
-      const int first = level[__builtin_ctz(static_cast<unsigned>(left))];
-      __m256i same = _mm256_and_si256(todo, _mm256_cmpeq_epi32(l, _mm256_set1_epi32(first)));
-      const auto* start = reinterpret_cast<const int*>(tab.data[first]);
-      for (int c = 0; c < 4; ++c) texel[c] = _mm256_mask_i32gather_epi32(texel[c], start, at[c], same, 1);
-      todo = _mm256_andnot_si256(same, todo);
-    }
+  alignas(32) int32_t level[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(level), l);
+  __m256i todo = _mm256_set1_epi32(-1);
+  for (int c = 0; c < 4; ++c) texel[c] = _mm256_setzero_si256();
+  while (int left = _mm256_movemask_ps(_mm256_castsi256_ps(todo))) {
+    const int first = level[__builtin_ctz(static_cast<unsigned>(left))];
+    __m256i same = _mm256_and_si256(todo, _mm256_cmpeq_epi32(l, _mm256_set1_epi32(first)));
+    const auto* start = reinterpret_cast<const int*>(tab.data[first]);
+    for (int c = 0; c < 4; ++c) texel[c] = _mm256_mask_i32gather_epi32(texel[c], start, at[c], same, 1);
+    todo = _mm256_andnot_si256(same, todo);
   }
   Rgba8 t00 = unpack8(texel[0]), t01 = unpack8(texel[1]), t10 = unpack8(texel[2]), t11 = unpack8(texel[3]);
   Rgba8 r;
@@ -176,7 +164,6 @@ LX_TARGET void lanes8(const Texture& t, const LevelTable& tab, const scene::Text
   for (int i = 0; i < 2; ++i) {
     tt.width[i] = _mm256_load_si256(reinterpret_cast<const __m256i*>(tab.width + 8 * i));
     tt.height[i] = _mm256_load_si256(reinterpret_cast<const __m256i*>(tab.height + 8 * i));
-    tt.offset[i] = _mm256_load_si256(reinterpret_cast<const __m256i*>(tab.offset + 8 * i));
   }
   Rgba8 a = bilinear8(tab, tt, l0, u, v, b);
   alignas(32) float ch[4][8];
@@ -198,47 +185,24 @@ LX_TARGET void lanes8(const Texture& t, const LevelTable& tab, const scene::Text
 
 }  // namespace
 
-namespace {
-
-void lanes(const Texture& t, const scene::TextureBinding& b, const glm::vec2* uv, const float* lod, int n,
-           glm::vec4* out, bool apart) {
+void sample_texture_lanes(const Texture& t, const scene::TextureBinding& b, const glm::vec2* uv, const float* lod,
+                          int n, glm::vec4* out) {
 #ifdef LX_LANES_AVX2
   static const bool avx2 = __builtin_cpu_supports("avx2");
   const int levels = static_cast<int>(t.levels.size());
   LevelTable tab{};  // entries past the last level are never selected
   if (avx2 && b.linear && levels > 0 && levels <= kMaxLevels) {
-    tab.base = t.levels.front().rgba.data();
-    tab.near = true;
     for (int i = 0; i < levels; ++i) {
       const Texture::Level& l = t.levels[static_cast<size_t>(i)];
       tab.width[i] = static_cast<int32_t>(l.width);
       tab.height[i] = static_cast<int32_t>(l.height);
       tab.data[i] = l.rgba.data();
-      // Every texel's byte offset from base, start + (y * width + x) * 4,
-      // must fit in int32_t for one gather from base: its indices are 32 bits.
-      auto start = static_cast<int64_t>(reinterpret_cast<uintptr_t>(l.rgba.data()) -
-                                        reinterpret_cast<uintptr_t>(tab.base));
-      tab.near = tab.near && start >= INT32_MIN && start + static_cast<int64_t>(l.rgba.size()) <= INT32_MAX;
-      tab.offset[i] = static_cast<int32_t>(start);
     }
-    tab.near = tab.near && !apart;
     for (int k = 0; k < n; k += 8) lanes8(t, tab, b, uv + k, lod + k, std::min(8, n - k), out + k);
     return;
   }
 #endif
   for (int k = 0; k < n; ++k) out[k] = sample_texture(t, uv[k], lod[k], b);
-}
-
-}  // namespace
-
-void sample_texture_lanes(const Texture& t, const scene::TextureBinding& b, const glm::vec2* uv, const float* lod,
-                          int n, glm::vec4* out) {
-  lanes(t, b, uv, lod, n, out, false);
-}
-
-void sample_texture_lanes_apart(const Texture& t, const scene::TextureBinding& b, const glm::vec2* uv,
-                                const float* lod, int n, glm::vec4* out) {
-  lanes(t, b, uv, lod, n, out, true);
 }
 
 }  // namespace lx::trace

@@ -143,8 +143,7 @@ TEST(Texture, TrilinearIsTheBlendOfItsTwoBilinearLookups) {
 // The eight-lane lookup gives sample_texture's floats exactly, lane by
 // lane, whatever the mix of levels of detail in one call (negative, NaN,
 // infinite, integer, past the last level) and UVs (huge, NaN), with every
-// binding, on square, odd and 1-texel textures, whether the levels are
-// read from level 0's start or each from its own; short calls leave the
+// binding, on square, odd and 1-texel textures; short calls leave the
 // lanes past n alone.
 TEST(Texture, LanesGiveSampleTexturesFloats) {
   Lcg next{11};
@@ -170,8 +169,7 @@ TEST(Texture, LanesGiveSampleTexturesFloats) {
         lod[k] = next() % 4 == 0 ? special[next() % std::size(special)] : pick(-1.0f, 10.0f);
       }
       std::vector<glm::vec4> got(n + 1, glm::vec4(-7.0f));
-      // Half the calls read each level from its own start (levels far apart).
-      (call % 2 ? sample_texture_lanes_apart : sample_texture_lanes)(t, b, uv.data(), lod.data(), n, got.data());
+      sample_texture_lanes(t, b, uv.data(), lod.data(), n, got.data());
       for (int k = 0; k < n; ++k) {
         glm::vec4 want = sample_texture(t, uv[k], lod[k], b);
         for (int i = 0; i < 4; ++i)
