@@ -228,20 +228,27 @@ void resolve_lanes(const RenderContext& ctx, const Tracer::Ray* rays, const Hit*
   if (ctx.opt.shadows == Shadows::None && ctx.opt.bounces == 0) {
     // Lanes with the same light list (one grid cell, or one object's
     // choice) are lit together.
-    std::span<const int> lists[kLanes];
+    // The lists as pointer and size: an array of spans would be zeroed at
+    // every call.
+    const int* list_data[kLanes];
+    size_t list_size[kLanes];
     bool done[kLanes] = {};
     glm::vec3 lit[kLanes];
     for (int k = 0; k < count; ++k)
-      if (simple[k]) lists[k] = ctx.lights.lights_at(sp[k].position, sp[k].instance, ctx.opt.light_mode);
+      if (simple[k]) {
+        std::span<const int> l = ctx.lights.lights_at(sp[k].position, sp[k].instance, ctx.opt.light_mode);
+        list_data[k] = l.data();
+        list_size[k] = l.size();
+      }
     for (int k = 0; k < count; ++k) {
       if (!simple[k] || done[k]) continue;
       int lanes[kLanes], n = 0;
       for (int j = k; j < count; ++j)
-        if (simple[j] && !done[j] && lists[j].data() == lists[k].data() && lists[j].size() == lists[k].size()) {
+        if (simple[j] && !done[j] && list_data[j] == list_data[k] && list_size[j] == list_size[k]) {
           lanes[n++] = j;
           done[j] = true;
         }
-      unshadowed_lit(ctx, sp, look, lanes, n, lists[k], lit);
+      unshadowed_lit(ctx, sp, look, lanes, n, std::span<const int>(list_data[k], list_size[k]), lit);
     }
     for (int k = 0; k < count; ++k)
       out[k] += simple[k] ? lit_colour(ctx, sp[k], look[k], lit[k])

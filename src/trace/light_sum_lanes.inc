@@ -48,9 +48,14 @@ void sum_lanes(const LightTable::Lanes& q, int first, std::span<const int> list,
   glm::vec3 centre(0.0f);
   for (int j = 0; j < kWidth; ++j) centre += *P[j];
   centre *= 1.0f / kWidth;
-  float spread = 0.0f;
-  for (int j = 0; j < kWidth; ++j) spread = std::max(spread, glm::length(*P[j] - centre));
-  spread = spread * 1.001f + 1e-3f;  // rounding in the distances above
+  // The largest distance as the root of the largest square: one root, the
+  // same float (sqrt is correctly rounded and never decreasing).
+  float spread2 = 0.0f;
+  for (int j = 0; j < kWidth; ++j) {
+    glm::vec3 e = *P[j] - centre;
+    spread2 = std::max(spread2, glm::dot(e, e));
+  }
+  float spread = std::sqrt(spread2) * 1.001f + 1e-3f;  // rounding in the distances above
   for (int i : list) {
     glm::vec3 to(L.x[i] - centre.x, L.y[i] - centre.y, L.z[i] - centre.z);
     float reach = L.cut[i] + spread;

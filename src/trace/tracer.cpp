@@ -331,6 +331,12 @@ TraceResult Tracer::render(const scene::Camera& camera, const TraceOptions& o, c
     int tx = static_cast<int>(tile % tiles_x), ty = static_cast<int>(tile / tiles_x);
     int x0 = tx * T, y0 = ty * T, x1 = std::min(x0 + T, W), y1 = std::min(y0 + T, H);
     RayCounters rays;
+    // Once a tile, not once a block: both have member initializers, and
+    // zeroing them every block cost a tenth of this loop's time. Every
+    // block writes the lanes it reads (samplers only when sampled, which is
+    // when anything draws from them).
+    PixelSampler samplers[16];
+    Hit hit[16];
     // 4 x 4 blocks, each sample's camera rays traced as one packet.
     for (int by = y0; by < y1; by += 4)
       for (int bx = x0; bx < x1; bx += 4) {
@@ -341,7 +347,6 @@ TraceResult Tracer::render(const scene::Camera& camera, const TraceOptions& o, c
             ys[count] = y;
             ++count;
           }
-        PixelSampler samplers[16];
         glm::vec3 acc[16];
         if (sampled) {
           uint64_t column[4];
@@ -356,7 +361,6 @@ TraceResult Tracer::render(const scene::Camera& camera, const TraceOptions& o, c
         }
         for (int s = first; s < last; ++s) {
           Ray ray[16];
-          Hit hit[16];
           alignas(16) float fx[16], fy[16];
           for (int k = 0; k < count; ++k) {
             glm::vec2 j = o.spp == 1 ? glm::vec2(0.5f) : samplers[k].get2d(dim::kPixel, static_cast<uint32_t>(s));
