@@ -6,6 +6,7 @@
 #include "trace/clones.h"
 #include "trace/direct.h"
 #include "trace/light_sum.h"
+#include "trace/packet_lanes.h"
 #include "trace/sphere_light.h"
 #include "trace/surface.h"
 
@@ -211,6 +212,15 @@ void resolve_lanes(const RenderContext& ctx, const Tracer::Ray* rays, const Hit*
     const Hit& h = first[k];
     simple[k] = h.hit && ts.instances[h.instance].overlays.empty() && !material_of(ts, h.instance).blend;
   }
+  const bool unshadowed = ctx.opt.shadows == Shadows::None && ctx.opt.bounces == 0;
+  // Lanes shaded eight at a time, to the end (packet_lanes.h), leave the
+  // rest of this function.
+  bool done[kLanes] = {};
+  if (unshadowed) {
+    shade_unshadowed_lanes(ctx, rays, first, count, simple, done, out);
+    for (int k = 0; k < count; ++k)
+      if (done[k]) simple[k] = false;
+  }
   for (int k = 0; k < count; ++k)
     if (simple[k]) surface_point_begin(sp[k], ts, first[k].instance, first[k].prim, first[k].u, first[k].v);
   for (int k = 0; k < count; ++k)
@@ -225,14 +235,14 @@ void resolve_lanes(const RenderContext& ctx, const Tracer::Ray* rays, const Hit*
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
   surface_looks(look, sp, simple, count);
 #pragma GCC diagnostic pop
-  if (ctx.opt.shadows == Shadows::None && ctx.opt.bounces == 0) {
+  if (unshadowed) {
     // Lanes with the same light list (one grid cell, or one object's
     // choice) are lit together.
     // The lists as pointer and size: an array of spans would be zeroed at
     // every call.
     const int* list_data[kLanes];
     size_t list_size[kLanes];
-    bool done[kLanes] = {};
+    bool lit_done[kLanes] = {};
     glm::vec3 lit[kLanes];
     for (int k = 0; k < count; ++k)
       if (simple[k]) {
@@ -241,18 +251,19 @@ void resolve_lanes(const RenderContext& ctx, const Tracer::Ray* rays, const Hit*
         list_size[k] = l.size();
       }
     for (int k = 0; k < count; ++k) {
-      if (!simple[k] || done[k]) continue;
+      if (!simple[k] || lit_done[k]) continue;
       int lanes[kLanes], n = 0;
       for (int j = k; j < count; ++j)
-        if (simple[j] && !done[j] && list_data[j] == list_data[k] && list_size[j] == list_size[k]) {
+        if (simple[j] && !lit_done[j] && list_data[j] == list_data[k] && list_size[j] == list_size[k]) {
           lanes[n++] = j;
-          done[j] = true;
+          lit_done[j] = true;
         }
       unshadowed_lit(ctx, sp, look, lanes, n, std::span<const int>(list_data[k], list_size[k]), lit);
     }
     for (int k = 0; k < count; ++k)
-      out[k] += simple[k] ? lit_colour(ctx, sp[k], look[k], lit[k])
-                          : resolve_camera_sample(ctx, rays[k], first[k], samplers[k], sample, counters);
+      if (!done[k])
+        out[k] += simple[k] ? lit_colour(ctx, sp[k], look[k], lit[k])
+                            : resolve_camera_sample(ctx, rays[k], first[k], samplers[k], sample, counters);
     return;
   }
   for (int k = 0; k < count; ++k)

@@ -59,18 +59,4 @@ LightGrid::LightGrid(std::span<const LightReach> lights) {
   cells_ = std::move(counts);
 }
 
-std::span<const int> LightGrid::query(const glm::vec3& p) const {
-  if (cells_.empty()) return {};
-  glm::vec3 g = (p - min_) * inv_cell_;
-  if (!(g.x >= 0.0f && g.y >= 0.0f && g.z >= 0.0f)) return {};
-  glm::ivec3 c(g);
-  if (c.x >= res_.x || c.y >= res_.y || c.z >= res_.z) {
-    // On the far faces a point may round up into the next cell.
-    if (g.x > res_.x || g.y > res_.y || g.z > res_.z) return {};
-    c = glm::min(c, res_ - 1);
-  }
-  size_t i = (static_cast<size_t>(c.z) * res_.y + c.y) * res_.x + c.x;
-  return {items_.data() + cells_[i], items_.data() + cells_[i + 1]};
-}
-
 }  // namespace lx::trace

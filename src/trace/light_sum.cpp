@@ -33,6 +33,8 @@ inline V vand(V a, V b) { return _mm_and_ps(a, b); }
 inline V vandnot(V a, V b) { return _mm_andnot_ps(a, b); }
 inline V vor(V a, V b) { return _mm_or_ps(a, b); }
 inline void vstore(float* f, V a) { _mm_store_ps(f, a); }
+inline V vload(const float* f) { return _mm_loadu_ps(f); }
+inline void vstoreu(float* f, V a) { _mm_storeu_ps(f, a); }
 #include "trace/light_sum_lanes.inc"
 }  // namespace sse
 
@@ -62,6 +64,8 @@ inline V vand(V a, V b) { return _mm256_and_ps(a, b); }
 inline V vandnot(V a, V b) { return _mm256_andnot_ps(a, b); }
 inline V vor(V a, V b) { return _mm256_or_ps(a, b); }
 inline void vstore(float* f, V a) { _mm256_store_ps(f, a); }
+inline V vload(const float* f) { return _mm256_loadu_ps(f); }
+inline void vstoreu(float* f, V a) { _mm256_storeu_ps(f, a); }
 #include "trace/light_sum_lanes.inc"
 }  // namespace avx
 #pragma GCC pop_options
@@ -88,6 +92,23 @@ void LightTable::sum_lanes(const Lanes& q, std::span<const int> list, int width)
     case scene::Attenuation::InverseSquare:
       return run(sse::sum_lanes_all<scene::Attenuation::InverseSquare>,
                  avx::sum_lanes_all<scene::Attenuation::InverseSquare>);
+  }
+}
+
+void LightTable::sum_arrays(const Arrays& q, std::span<const int> list) const {
+  if (list.empty()) return;
+  const LightArrays L{x_.data(), y_.data(), z_.data(), radius_.data(), cut_.data(), r_.data(), g_.data(), b_.data()};
+  auto run = [&](auto sse, auto avx) { lane_width() == 8 ? avx(q, list, L) : sse(q, list, L); };
+  using scene::Attenuation;
+  switch (mode_) {
+    case Attenuation::Vanilla:
+      return run(sse::sum_arrays_all<Attenuation::Vanilla>, avx::sum_arrays_all<Attenuation::Vanilla>);
+    case Attenuation::OpenMW:
+      return run(sse::sum_arrays_all<Attenuation::OpenMW>, avx::sum_arrays_all<Attenuation::OpenMW>);
+    case Attenuation::Physical:
+      return run(sse::sum_arrays_all<Attenuation::Physical>, avx::sum_arrays_all<Attenuation::Physical>);
+    case Attenuation::InverseSquare:
+      return run(sse::sum_arrays_all<Attenuation::InverseSquare>, avx::sum_arrays_all<Attenuation::InverseSquare>);
   }
 }
 

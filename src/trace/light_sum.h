@@ -40,6 +40,14 @@ class LightTable {
     glm::vec3* lit[kMaxLanes];
   };
   void sum_lanes(const Lanes& q, std::span<const int> list, int width) const;
+  // The same for kMaxLanes points given as arrays, one per component (a
+  // caller that holds its points as vectors stores them so): r, g, b[k] +=
+  // each light's term at point k. The same operations, so the same floats.
+  struct Arrays {
+    const float *px, *py, *pz, *nx, *ny, *nz, *kx, *ky, *kz;
+    float *r, *g, *b;
+  };
+  void sum_arrays(const Arrays& q, std::span<const int> list) const;
   // 8 where the CPU has AVX (eight lanes in one register), else 4 (SSE2).
   // A width of 8 without AVX runs as two groups of 4, with the same result.
   static int lane_width();

@@ -34,28 +34,14 @@ inline V attenuate(V r, V cut, V d) {
   }
 }
 
-// kWidth lanes of q from `first`, over every light of the list.
+// Every light of the list added to the lanes' sums (ar, ag, ab), at points
+// p with normals n and diffuse colours k. A light whose reach misses the
+// sphere (centre, spread) around the points adds +0 to every lane, so it is
+// skipped (the grid's lists are a superset).
 template <scene::Attenuation M>
-void sum_lanes(const LightTable::Lanes& q, int first, std::span<const int> list, const LightArrays& L) {
+inline void add_lights(V px, V py, V pz, V nx, V ny, V nz, V kx, V ky, V kz, V& ar, V& ag, V& ab,
+                       const glm::vec3& centre, float spread, std::span<const int> list, const LightArrays& L) {
   const V zero = vzero(), one = vset(1.0f);
-  const glm::vec3* const* P = q.p + first;
-  const V px = vlanes(P, 0), py = vlanes(P, 1), pz = vlanes(P, 2);
-  const V nx = vlanes(q.n + first, 0), ny = vlanes(q.n + first, 1), nz = vlanes(q.n + first, 2);
-  const V kx = vlanes(q.diffuse + first, 0), ky = vlanes(q.diffuse + first, 1), kz = vlanes(q.diffuse + first, 2);
-  V ar = vlanes(q.lit + first, 0), ag = vlanes(q.lit + first, 1), ab = vlanes(q.lit + first, 2);
-  // A sphere around the lanes' points: a light whose reach misses it adds
-  // +0 to every lane, so it is skipped (the grid's lists are a superset).
-  glm::vec3 centre(0.0f);
-  for (int j = 0; j < kWidth; ++j) centre += *P[j];
-  centre *= 1.0f / kWidth;
-  // The largest distance as the root of the largest square: one root, the
-  // same float (sqrt is correctly rounded and never decreasing).
-  float spread2 = 0.0f;
-  for (int j = 0; j < kWidth; ++j) {
-    glm::vec3 e = *P[j] - centre;
-    spread2 = std::max(spread2, glm::dot(e, e));
-  }
-  float spread = std::sqrt(spread2) * 1.001f + 1e-3f;  // rounding in the distances above
   for (int i : list) {
     glm::vec3 to(L.x[i] - centre.x, L.y[i] - centre.y, L.z[i] - centre.z);
     float reach = L.cut[i] + spread;
@@ -76,11 +62,63 @@ void sum_lanes(const LightTable::Lanes& q, int first, std::span<const int> list,
     ag = vadd(ag, vand(on, vmul(vmul(s, vset(L.g[i])), ky)));
     ab = vadd(ab, vand(on, vmul(vmul(s, vset(L.b[i])), kz)));
   }
+}
+
+// The sphere's spread from its centre: the largest distance, as the root of
+// the largest square (one root, the same float: sqrt is correctly rounded and
+// never decreasing), with a margin for rounding in the distances.
+inline float spread_of(const glm::vec3* p, const glm::vec3& centre) {
+  float spread2 = 0.0f;
+  for (int j = 0; j < kWidth; ++j) {
+    glm::vec3 e = p[j] - centre;
+    spread2 = std::max(spread2, glm::dot(e, e));
+  }
+  return std::sqrt(spread2) * 1.001f + 1e-3f;
+}
+
+// kWidth lanes of q from `first`, over every light of the list.
+template <scene::Attenuation M>
+void sum_lanes(const LightTable::Lanes& q, int first, std::span<const int> list, const LightArrays& L) {
+  const glm::vec3* const* P = q.p + first;
+  const V px = vlanes(P, 0), py = vlanes(P, 1), pz = vlanes(P, 2);
+  const V nx = vlanes(q.n + first, 0), ny = vlanes(q.n + first, 1), nz = vlanes(q.n + first, 2);
+  const V kx = vlanes(q.diffuse + first, 0), ky = vlanes(q.diffuse + first, 1), kz = vlanes(q.diffuse + first, 2);
+  V ar = vlanes(q.lit + first, 0), ag = vlanes(q.lit + first, 1), ab = vlanes(q.lit + first, 2);
+  glm::vec3 p[kWidth], centre(0.0f);
+  for (int j = 0; j < kWidth; ++j) {
+    p[j] = *P[j];
+    centre += p[j];
+  }
+  centre *= 1.0f / kWidth;
+  add_lights<M>(px, py, pz, nx, ny, nz, kx, ky, kz, ar, ag, ab, centre, spread_of(p, centre), list, L);
   alignas(32) float r[kWidth], g[kWidth], b[kWidth];
   vstore(r, ar);
   vstore(g, ag);
   vstore(b, ab);
   for (int j = 0; j < kWidth; ++j) *q.lit[first + j] = glm::vec3(r[j], g[j], b[j]);
+}
+
+// The same for the array form, kWidth lanes from `first`.
+template <scene::Attenuation M>
+void sum_arrays(const LightTable::Arrays& q, int first, std::span<const int> list, const LightArrays& L) {
+  const V px = vload(q.px + first), py = vload(q.py + first), pz = vload(q.pz + first);
+  V ar = vload(q.r + first), ag = vload(q.g + first), ab = vload(q.b + first);
+  glm::vec3 p[kWidth], centre(0.0f);
+  for (int j = 0; j < kWidth; ++j) {
+    p[j] = glm::vec3(q.px[first + j], q.py[first + j], q.pz[first + j]);
+    centre += p[j];
+  }
+  centre *= 1.0f / kWidth;
+  add_lights<M>(px, py, pz, vload(q.nx + first), vload(q.ny + first), vload(q.nz + first), vload(q.kx + first),
+                vload(q.ky + first), vload(q.kz + first), ar, ag, ab, centre, spread_of(p, centre), list, L);
+  vstoreu(q.r + first, ar);
+  vstoreu(q.g + first, ag);
+  vstoreu(q.b + first, ab);
+}
+
+template <scene::Attenuation M>
+void sum_arrays_all(const LightTable::Arrays& q, std::span<const int> list, const LightArrays& L) {
+  for (int first = 0; first + kWidth <= LightTable::kMaxLanes; first += kWidth) sum_arrays<M>(q, first, list, L);
 }
 
 template <scene::Attenuation M>

@@ -63,7 +63,8 @@ TEST(LightTable, SumIsTheScalarSumBitForBit) {
 }
 
 // Eight points over one list, four (SSE) and eight (AVX, where the CPU has
-// it) at a time, each lane against the scalar sum at its point.
+// it) at a time, each lane against the scalar sum at its point; and the
+// same eight in the array form.
 TEST(LightTable, LaneSumsAreTheScalarSumBitForBit) {
   int lit_lanes = 0;
   for (int trial = 0; trial < 1000; ++trial) {
@@ -111,6 +112,21 @@ TEST(LightTable, LaneSumsAreTheScalarSumBitForBit) {
           ASSERT_EQ(bits(lit[j][c]), bits(want[c]))
               << "trial " << trial << " width " << width << " lane " << j << " channel " << c;
       }
+      if (width != kLanes) continue;
+      // The array form, all eight lanes: the same bits as the lane sums just checked.
+      float P[3][kLanes], N[3][kLanes], K[3][kLanes], L[3][kLanes];
+      for (int j = 0; j < kLanes; ++j)
+        for (int c = 0; c < 3; ++c) {
+          P[c][j] = p[j][c];
+          N[c][j] = n[j][c];
+          K[c][j] = dif[j][c];
+          L[c][j] = base[j][c];
+        }
+      LightTable::Arrays qa{P[0], P[1], P[2], N[0], N[1], N[2], K[0], K[1], K[2], L[0], L[1], L[2]};
+      LightTable(lights, a).sum_arrays(qa, list);
+      for (int j = 0; j < kLanes; ++j)
+        for (int c = 0; c < 3; ++c)
+          ASSERT_EQ(bits(L[c][j]), bits(lit[j][c])) << "trial " << trial << " arrays, lane " << j << " channel " << c;
     }
   }
   EXPECT_GT(lit_lanes, 6000);  // the draws do light a good share of the 48,000 lanes checked
