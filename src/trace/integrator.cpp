@@ -218,8 +218,12 @@ void resolve_lanes(const RenderContext& ctx, const Tracer::Ray* rays, const Hit*
   bool done[kLanes] = {};
   if (unshadowed) {
     shade_unshadowed_lanes(ctx, rays, first, count, simple, done, out);
-    for (int k = 0; k < count; ++k)
+    int left = 0;
+    for (int k = 0; k < count; ++k) {
       if (done[k]) simple[k] = false;
+      left += !done[k];
+    }
+    if (left == 0) return;  // the usual packet
   }
   for (int k = 0; k < count; ++k)
     if (simple[k]) surface_point_begin(sp[k], ts, first[k].instance, first[k].prim, first[k].u, first[k].v);
