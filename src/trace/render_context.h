@@ -1,6 +1,7 @@
 // What every sample of one render shares (read-only), and the ray helpers.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -13,6 +14,7 @@
 #include "trace/light_sum.h"
 #include "trace/trace.h"
 #include "trace/trace_scene.h"
+#include "trace/vec8.h"
 
 namespace lx::trace {
 
@@ -89,6 +91,22 @@ inline Hit intersect(const TraceScene& s, RayKind kind, const glm::vec3& org, co
   return h;
 }
 
+#ifdef LX_VEC8
+// Sixteen rays into Embree's packet: each ray is eight floats (origin, dir,
+// tnear, tfar), so eight rays are an 8 x 8 transpose away from the packet's
+// eight arrays (a loop of scalar copies was a tenth of the render loop).
+static_assert(sizeof(Tracer::Ray) == 32 && offsetof(Tracer::Ray, dir) == 12 && offsetof(Tracer::Ray, tfar) == 28);
+LX_VEC8_TARGET inline void pack_rays(const Tracer::Ray* rays, RTCRay16& out) {
+  float* field[8] = {out.org_x, out.org_y, out.org_z, out.dir_x, out.dir_y, out.dir_z, out.tnear, out.tfar};
+  for (int h = 0; h < 2; ++h) {
+    vec8::F row[8], col[8];
+    for (int j = 0; j < 8; ++j) row[j] = _mm256_loadu_ps(&rays[8 * h + j].origin.x);
+    vec8::transpose8(row, col);
+    for (int c = 0; c < 8; ++c) _mm256_storeu_ps(field[c] + 8 * h, col[c]);
+  }
+}
+#endif
+
 // Camera rays of a 4 x 4 pixel block in one packet: neighbouring primary
 // rays are coherent, and Embree's packet traversal shares their work.
 // `count` lanes from the front are used.
@@ -100,16 +118,7 @@ inline void intersect_packet(const TraceScene& s, const Tracer::Ray* rays, int c
   alignas(64) RTCRayHit16 rh;
   alignas(64) int valid[16];
   for (int k = 0; k < 16; ++k) {
-    const Tracer::Ray& r = rays[k < count ? k : 0];
     valid[k] = k < count ? -1 : 0;
-    rh.ray.org_x[k] = r.origin.x;
-    rh.ray.org_y[k] = r.origin.y;
-    rh.ray.org_z[k] = r.origin.z;
-    rh.ray.dir_x[k] = r.dir.x;
-    rh.ray.dir_y[k] = r.dir.y;
-    rh.ray.dir_z[k] = r.dir.z;
-    rh.ray.tnear[k] = r.tnear;
-    rh.ray.tfar[k] = r.tfar;
     rh.ray.time[k] = 0.0f;
     rh.ray.mask[k] = 0xffffffffu;
     rh.ray.id[k] = 0;
@@ -117,6 +126,23 @@ inline void intersect_packet(const TraceScene& s, const Tracer::Ray* rays, int c
     rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
   }
+#ifdef LX_VEC8
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (count == 16 && avx2) {
+    pack_rays(rays, rh.ray);
+  } else
+#endif
+    for (int k = 0; k < 16; ++k) {
+      const Tracer::Ray& r = rays[k < count ? k : 0];
+      rh.ray.org_x[k] = r.origin.x;
+      rh.ray.org_y[k] = r.origin.y;
+      rh.ray.org_z[k] = r.origin.z;
+      rh.ray.dir_x[k] = r.dir.x;
+      rh.ray.dir_y[k] = r.dir.y;
+      rh.ray.dir_z[k] = r.dir.z;
+      rh.ray.tnear[k] = r.tnear;
+      rh.ray.tfar[k] = r.tfar;
+    }
   rtcIntersect16(valid, s.root, &ctx.embree, &rh);
   for (int k = 0; k < count; ++k) {
     Hit& h = out[k];

@@ -99,6 +99,27 @@ LX_VEC8_TARGET inline void transpose_back(const V4& a, __m128* row) {
   }
 }
 LX_VEC8_TARGET inline V3 xyz(const V4& v) { return {v.x, v.y, v.z}; }
+// Eight rows of eight floats as eight columns (col[c] holds row j's float c
+// in lane j).
+LX_VEC8_TARGET inline void transpose8(const F* row, F* col) {
+  F t[8], u[8];
+  for (int i = 0; i < 4; ++i) {
+    t[2 * i] = _mm256_unpacklo_ps(row[2 * i], row[2 * i + 1]);
+    t[2 * i + 1] = _mm256_unpackhi_ps(row[2 * i], row[2 * i + 1]);
+  }
+  for (int h = 0; h < 2; ++h) {  // rows 0-3, then 4-7
+    u[4 * h + 0] = _mm256_shuffle_ps(t[4 * h], t[4 * h + 2], _MM_SHUFFLE(1, 0, 1, 0));
+    u[4 * h + 1] = _mm256_shuffle_ps(t[4 * h], t[4 * h + 2], _MM_SHUFFLE(3, 2, 3, 2));
+    u[4 * h + 2] = _mm256_shuffle_ps(t[4 * h + 1], t[4 * h + 3], _MM_SHUFFLE(1, 0, 1, 0));
+    u[4 * h + 3] = _mm256_shuffle_ps(t[4 * h + 1], t[4 * h + 3], _MM_SHUFFLE(3, 2, 3, 2));
+  }
+  // u[c] holds float c of rows 0-3 in its low half and float c + 4 in its
+  // high half, u[c + 4] the same of rows 4-7.
+  for (int c = 0; c < 4; ++c) {
+    col[c] = _mm256_permute2f128_ps(u[c], u[c + 4], 0x20);
+    col[c + 4] = _mm256_permute2f128_ps(u[c], u[c + 4], 0x31);
+  }
+}
 
 // Element i of an array of vec3 as four floats: the fourth is the next
 // element's first, or 0 for the last (never read past the array's end).
