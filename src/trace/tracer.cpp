@@ -2,6 +2,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <mutex>
 #include <set>
 
@@ -111,14 +112,20 @@ LightSetup setup_lights(const TraceScene& ts, const TraceOptions& o, const scene
 
 // One pixel from its sum of `n` samples: the mean and alpha 1, as floats
 // and as bytes.
+// The bytes are scene::to_byte's, four channels in one SSE2 register (the
+// alpha lane, 1, gives 255): x = c * 255 + 0.5, at most 255 (min_ps keeps a
+// NaN, its second operand), truncated, and the saturating packs send every
+// negative value, and NaN's 0x80000000, to 0. The branches of three scalar
+// calls were a tenth of the render loop.
 inline void finish_pixel(const glm::vec3& sum, float n, float* color, uint8_t* bytes) {
   glm::vec3 c = n == 1.0f ? sum : sum / n;
-  for (int k = 0; k < 3; ++k) {
-    color[k] = c[k];
-    bytes[k] = scene::to_byte(c[k]);
-  }
-  color[3] = 1.0f;
-  bytes[3] = 255;
+  const __m128 v = _mm_setr_ps(c.x, c.y, c.z, 1.0f);
+  _mm_storeu_ps(color, v);
+  const __m128 x = _mm_add_ps(_mm_mul_ps(v, _mm_set1_ps(255.0f)), _mm_set1_ps(0.5f));
+  __m128i b = _mm_cvttps_epi32(_mm_min_ps(_mm_set1_ps(255.0f), x));
+  b = _mm_packus_epi16(_mm_packs_epi32(b, b), b);
+  const uint32_t word = static_cast<uint32_t>(_mm_cvtsi128_si32(b));
+  std::memcpy(bytes, &word, 4);
 }
 
 // The image from per-pixel sums (RGB, and a spare fourth float): the sums

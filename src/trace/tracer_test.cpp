@@ -40,6 +40,42 @@ scene::Scene lit_floor() {
   return s;
 }
 
+// The bytes are scene::to_byte of the float image, pixel by pixel (the
+// tracer converts four channels at once): with values past 1 (no clamp), a
+// mean of several samples, and alpha 255.
+TEST(Tracer, BytesAreToByteOfTheFloats) {
+  // A floor lit past 1 under a bright light, dark far from it.
+  scene::Scene s;
+  int floor = add_mesh(s, quad({-4000, -4000, 0}, {8000, 0, 0}, {0, 8000, 0}, "floor"));
+  scene::Material m;
+  m.ambient = glm::vec3(0.0f);
+  place(s, floor, add_material(s, m));
+  s.environment.ambient = glm::vec3(0.0f);
+  s.environment.sun_color = glm::vec3(0.0f);
+  s.lights.push_back(light({0, 0, 100}, glm::vec3(1.0f), 1200, 4));
+  s.camera.position = {0, -1500, 800};
+  s.camera.target = {0, 0, 0};
+  Tracer t(s, {});
+  for (int spp : {1, 3}) {
+    TraceOptions o = small();
+    o.shadows = Shadows::None;
+    o.attenuation = scene::Attenuation::InverseSquare;
+    o.clamp_lighting = false;
+    o.spp = spp;
+    TraceResult r = t.render(s.camera, o);
+    ASSERT_EQ(r.rgba8.size(), r.color.rgba.size());
+    int over = 0, under = 0;
+    for (size_t i = 0; i < r.rgba8.size(); ++i) {
+      const float f = r.color.rgba[i];
+      ASSERT_EQ(r.rgba8[i], i % 4 == 3 ? 255 : scene::to_byte(f)) << "byte " << i << " from " << f;
+      over += i % 4 != 3 && f > 1.0f;
+      under += i % 4 != 3 && f < 1.0f / 255;
+    }
+    EXPECT_GT(over, 0);   // the range's ends were met
+    EXPECT_GT(under, 0);
+  }
+}
+
 TEST(Tracer, ShadowsNoneIsTheSharedLightModel) {
   scene::Scene s = lit_floor();
   Tracer t(s, {});
