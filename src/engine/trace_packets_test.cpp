@@ -6,7 +6,6 @@
 // colours, mirrored and normal-less meshes) are trace/integrator_test.cpp's.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <cstring>
 
 #include "core/test_support.h"
@@ -14,8 +13,7 @@
 #include "sample/sample.h"
 #include "scene/camera.h"
 #include "tes3/textures.h"
-#include "trace/integrator.h"
-#include "trace/render_context.h"
+#include "trace/packet_check.h"
 
 namespace lx::engine {
 namespace {
@@ -39,36 +37,15 @@ void expect_packets_match(scene::Scene& s, const std::string& what) {
       s.environment.fog_start = 100.0f;
       s.environment.fog_end = 3000.0f;
     }
-    LightSetup ls;
-    std::vector<LightReach> reach;
-    for (size_t i = 0; i < s.lights.size(); ++i)
-      reach.push_back({static_cast<int>(i), s.lights[i].position,
-                       scene::influence_radius(o.attenuation, s.lights[i].radius)});
-    ls.emitter_radius.assign(s.lights.size(), 0.0f);
-    ls.grid = LightGrid(reach);
-    ls.table = LightTable(s.lights, o.attenuation);
-    RenderContext ctx{ts, o, ls};
-    ctx.camera_position = s.camera.position;
-    ctx.sun_direction = glm::normalize(s.environment.sun_direction);
-    ctx.cone_spread = 2.0f * std::tan(glm::radians(s.camera.fov_degrees) * 0.5f) / static_cast<float>(o.height);
+    LightSetup ls = testing::lights_for(ts, o);
+    RenderContext ctx = testing::context_for(ts, o, ls, s.camera);
     int hits = 0, differ = 0;
     for (int by = 0; by < o.height; by += 4)
       for (int bx = 0; bx < o.width; bx += 4) {
-        Tracer::Ray rays[16];
-        Hit hit[16];
-        PixelSampler samplers[16];
-        glm::vec3 packet[16], single[16];
+        testing::PacketAndSingle r = testing::packet_and_single(ctx, s.camera, bx, by, glm::vec3(0.0f));
         for (int k = 0; k < 16; ++k) {
-          rays[k] = Tracer::camera_ray(s.camera, o.width, o.height, bx + k % 4 + 0.5f, by + k / 4 + 0.5f);
-          packet[k] = single[k] = glm::vec3(0.0f);
-        }
-        intersect_packet(ts, rays, 16, hit, ctx.cone_width, ctx.cone_spread);
-        RayCounters a, b;
-        resolve_camera_packet(ctx, rays, hit, 16, samplers, 0, packet, a);
-        for (int k = 0; k < 16; ++k) {
-          single[k] += resolve_camera_sample(ctx, rays[k], hit[k], samplers[k], 0, b);
-          hits += hit[k].hit;
-          differ += std::memcmp(&packet[k], &single[k], sizeof packet[k]) != 0;
+          hits += r.hit[k].hit;
+          differ += std::memcmp(&r.packet[k], &r.single[k], sizeof r.packet[k]) != 0;
         }
       }
     EXPECT_EQ(differ, 0) << what << (physical ? ", physical, fog" : "");

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <map>
 
+#include "trace/packet_check.h"
 #include "trace/test_scenes.h"
 
 namespace lx::trace {
@@ -56,31 +57,14 @@ scene::Scene mixed_scene(MemoryTextures& tex) {
   int c = add_mesh(s, quad({-1000, -500, 2}, {1500, 0, 0}, {0, 1500, 0}));
   place(s, a, add_material(s, textured));
   // Mirrored onto itself (x -> -600 - x), which turns its faces over.
-  place(s, b, add_material(s, one_sided), glm::translate(glm::mat4(1.0f), {-600, 0, 0}) * glm::scale(glm::mat4(1.0f), {-1, 1, 1}));
+  place(s, b, add_material(s, one_sided),
+        glm::translate(glm::mat4(1.0f), {-600, 0, 0}) * glm::scale(glm::mat4(1.0f), {-1, 1, 1}));
   place(s, a, add_material(s, glass), glm::translate(glm::mat4(1.0f), {300, -200, 0}));
   int floor = add_material(s, scene::Material{});
   place(s, c, floor);
   place(s, c, add_material(s, textured));
   s.instances.back().overlay_of = static_cast<int>(s.instances.size()) - 2;
   return s;
-}
-
-LightSetup lights_for(const TraceScene& ts, const TraceOptions& o) {
-  LightSetup ls;
-  std::vector<LightReach> reach;
-  for (size_t i = 0; i < ts.source.lights.size(); ++i) {
-    const scene::PointLight& l = ts.source.lights[i];
-    ls.emitter_radius.push_back(l.emitter_radius);
-    reach.push_back({static_cast<int>(i), l.position, scene::influence_radius(o.attenuation, l.radius) + l.emitter_radius});
-  }
-  ls.grid = LightGrid(reach);
-  ls.table = LightTable(ts.source.lights, o.attenuation);
-  // The other modes' choice per instance: two lights each, varying.
-  const size_t n = ts.source.lights.size();
-  if (o.light_mode != scene::LightMode::All && n > 0)
-    for (size_t i = 0; i < ts.instances.size(); ++i)
-      ls.per_instance.push_back({static_cast<int>(i % n), static_cast<int>((i + 2) % n)});
-  return ls;
 }
 
 bool same(const glm::vec3& a, const glm::vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
@@ -117,37 +101,22 @@ TEST(CameraPacket, EveryLaneIsTheSingleSampleResult) {
     o.light_mode = c.mode;
     o.attenuation = c.attenuation;
     LightSetup ls = lights_for(ts, o);
-    RenderContext ctx{ts, o, ls};
-    ctx.camera_position = s.camera.position;
-    ctx.sun_direction = glm::normalize(s.environment.sun_direction);
-    ctx.cone_spread = 2.0f * std::tan(glm::radians(s.camera.fov_degrees) * 0.5f) / static_cast<float>(o.height);
+    RenderContext ctx = context_for(ts, o, ls, s.camera);
     int lanes = 0, hits = 0;
     std::map<unsigned, int> by_instance;
     for (int by = 0; by < o.height; by += 4)
       for (int bx = 0; bx < o.width; bx += 4) {
-        Tracer::Ray rays[16];
-        Hit hit[16];
-        PixelSampler samplers[16];
-        glm::vec3 packet[16], single[16];
+        PacketAndSingle r = packet_and_single(ctx, s.camera, bx, by, glm::vec3(0.25f));
         for (int k = 0; k < 16; ++k) {
-          int x = bx + k % 4, y = by + k / 4;
-          rays[k] = Tracer::camera_ray(s.camera, o.width, o.height, x + 0.5f, y + 0.5f);
-          samplers[k] = PixelSampler(o.seed, static_cast<uint32_t>(x), static_cast<uint32_t>(y), o.sequence);
-          packet[k] = single[k] = glm::vec3(0.25f);
-        }
-        intersect_packet(ts, rays, 16, hit, ctx.cone_width, ctx.cone_spread);
-        RayCounters a, b;
-        resolve_camera_packet(ctx, rays, hit, 16, samplers, 0, packet, a);
-        for (int k = 0; k < 16; ++k) single[k] += resolve_camera_sample(ctx, rays[k], hit[k], samplers[k], 0, b);
-        for (int k = 0; k < 16; ++k) {
-          ASSERT_TRUE(same(packet[k], single[k])) << "shadows " << shadows_name(shadows) << " fog " << s.environment.fog
-                                                  << " pixel " << bx + k % 4 << "," << by + k / 4;
-          hits += hit[k].hit;
-          if (hit[k].hit) ++by_instance[hit[k].instance];
+          ASSERT_TRUE(same(r.packet[k], r.single[k])) << "shadows " << shadows_name(shadows) << " fog "
+                                                      << s.environment.fog << " pixel " << bx + k % 4 << ","
+                                                      << by + k / 4;
+          hits += r.hit[k].hit;
+          if (r.hit[k].hit) ++by_instance[r.hit[k].instance];
           ++lanes;
         }
-        EXPECT_EQ(a.primary, b.primary);
-        EXPECT_EQ(a.shadow, b.shadow);
+        EXPECT_EQ(r.packet_rays.primary, r.single_rays.primary);
+        EXPECT_EQ(r.packet_rays.shadow, r.single_rays.shadow);
       }
     EXPECT_EQ(lanes, 96 * 56);
     EXPECT_GT(hits, lanes * 9 / 10);
