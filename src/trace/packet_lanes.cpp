@@ -9,7 +9,8 @@
 //
 // Written for #13: shading a packet one lane at a time, through structs of
 // one lane each, left the sample hall's primary rays at 0.74 of raw
-// Embree's speed with Embree's AVX2 kernels; the goal is 0.75.
+// Embree's speed with Embree's AVX2 kernels (the goal: 0.75); with this
+// path, 0.82 (docs/PERFORMANCE.md).
 #include "trace/packet_lanes.h"
 
 #include <algorithm>

@@ -126,12 +126,15 @@ inline void intersect_packet(const TraceScene& s, const Tracer::Ray* rays, int c
     rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
   }
+  bool packed = false;
 #ifdef LX_VEC8
   static const bool avx2 = __builtin_cpu_supports("avx2");
   if (count == 16 && avx2) {
     pack_rays(rays, rh.ray);
-  } else
+    packed = true;
+  }
 #endif
+  if (!packed)
     for (int k = 0; k < 16; ++k) {
       const Tracer::Ray& r = rays[k < count ? k : 0];
       rh.ray.org_x[k] = r.origin.x;
