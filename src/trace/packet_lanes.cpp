@@ -112,7 +112,7 @@ LX_VEC8_TARGET void shade8(const RenderContext& ctx, const Tracer::Ray* rays, co
   if (mi.textured) {
     using scene::TextureSlot;
     const scene::TextureBinding& b = mat.slot(TextureSlot::Base);
-    const int set = info.uv_sets == 0 ? -1 : (b.uv_set >= 0 && b.uv_set < info.uv_sets) ? b.uv_set : 0;  // uv_set_of
+    const int set = uv_set_of(info, b.uv_set);
     alignas(32) glm::vec2 uv[8];
     alignas(32) float lod[8] = {};
     if (set >= 0) {
@@ -226,8 +226,7 @@ LX_VEC8_TARGET void shade8(const RenderContext& ctx, const Tracer::Ray* rays, co
 void shade_unshadowed_lanes(const RenderContext& ctx, const Tracer::Ray* rays, const Hit* hits, int count,
                             bool* plain, bool* done, glm::vec3* out) {
 #ifdef LX_VEC8
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (!avx2) return;
+  if (!vec8::cpu_has_avx2()) return;
   const TraceScene& s = ctx.scene;
   bool seen[kMaxLanes] = {};
   const int n = std::min(count, kMaxLanes);

@@ -23,7 +23,7 @@ LX_VEC8_TARGET void lod_log2_lanes(const float* in, float* out) {
 // Bit for bit surface.h's lod_log2, on random normal floats and on the
 // values it hands to std::log2.
 TEST(Vec8, LodLog2IsTheScalarOne) {
-  if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "no AVX2 on this CPU";
+  if (!vec8::cpu_has_avx2()) GTEST_SKIP() << "no AVX2 on this CPU";
   using L = std::numeric_limits<float>;
   std::vector<float> x = {0.0f, -0.0f, L::denorm_min(), L::min() / 2, L::min(), L::max(), L::infinity(),
                           -L::infinity(), L::quiet_NaN(), -1.0f, 1.0f, 0.5f, 1e-3f, 12345.0f};

@@ -128,8 +128,7 @@ inline void intersect_packet(const TraceScene& s, const Tracer::Ray* rays, int c
   }
   bool packed = false;
 #ifdef LX_VEC8
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (count == 16 && avx2) {
+  if (count == 16 && vec8::cpu_has_avx2()) {
     pack_rays(rays, rh.ray);
     packed = true;
   }

@@ -128,10 +128,11 @@ inline float lod_log2(float x) {
 // mesh space; 0 for a mesh without UVs.
 // A binding naming a set the mesh lacks falls back to set 0; -1: the mesh
 // has none.
-inline int uv_set_of(const TrianglePoint& tri, int set) {
-  int n = tri.info->uv_sets;
+inline int uv_set_of(const MeshInfo& info, int set) {
+  int n = info.uv_sets;
   return n == 0 ? -1 : (set >= 0 && set < n) ? set : 0;
 }
+inline int uv_set_of(const TrianglePoint& tri, int set) { return uv_set_of(*tri.info, set); }
 // The sum for UV set `set` (uv_set_of's, not -1).
 inline float texture_lod_in(const TrianglePoint& tri, int set, float lod_base, const MaterialInfo& m,
                             scene::TextureSlot slot) {

@@ -18,6 +18,7 @@
 #include <cstdint>
 
 #include "trace/texture_cache.h"
+#include "trace/vec8.h"
 
 namespace lx::trace {
 
@@ -188,7 +189,7 @@ LX_TARGET void lanes8(const Texture& t, const LevelTable& tab, const scene::Text
 void sample_texture_lanes(const Texture& t, const scene::TextureBinding& b, const glm::vec2* uv, const float* lod,
                           int n, glm::vec4* out) {
 #ifdef LX_LANES_AVX2
-  static const bool avx2 = __builtin_cpu_supports("avx2");
+  const bool avx2 = vec8::cpu_has_avx2();
   const int levels = static_cast<int>(t.levels.size());
   LevelTable tab{};  // entries past the last level are never selected
   if (avx2 && b.linear && levels > 0 && levels <= kMaxLevels) {

@@ -27,6 +27,12 @@
 
 namespace lx::trace::vec8 {
 
+// Whether this CPU runs the helpers below; asked once.
+inline bool cpu_has_avx2() {
+  static const bool yes = __builtin_cpu_supports("avx2");
+  return yes;
+}
+
 using F = __m256;
 struct V3 {
   F x, y, z;
